@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "core/byte_order.h"
@@ -57,9 +58,10 @@ struct Elements {
   size_t stride = 0;
 };
 
-Result<Elements> view_elements(const tinygltf::Model& model, int view, size_t offset, size_t count,
-                               size_t element_bytes, bool use_view_stride,
+Result<Elements> view_elements(const GltfDocument& doc, int view, uint64_t offset, uint64_t count,
+                               uint64_t element_bytes, bool use_view_stride,
                                const std::string& what) {
+  const tinygltf::Model& model = doc.model;
   if (view < 0 || static_cast<size_t>(view) >= model.bufferViews.size()) {
     return Status::error(what + ": buffer view " + std::to_string(view) + " does not exist");
   }
@@ -68,19 +70,25 @@ Result<Elements> view_elements(const tinygltf::Model& model, int view, size_t of
   if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size()) {
     return Status::error(bv_label + ": buffer " + std::to_string(bv.buffer) + " does not exist");
   }
-  const size_t buffer_size = model.buffers[bv.buffer].data.size();
-  if (bv.byteLength > buffer_size || bv.byteOffset > buffer_size - bv.byteLength) {
-    return Status::error(bv_label + " (" + std::to_string(bv.byteLength) + " bytes from " +
-                         std::to_string(bv.byteOffset) + ") exceeds buffer " +
+  const GltfViewSizes& bv_size = doc.views[view];
+  const uint64_t buffer_size = model.buffers[bv.buffer].data.size();
+  if (bv_size.byte_length > buffer_size ||
+      bv_size.byte_offset > buffer_size - bv_size.byte_length) {
+    return Status::error(bv_label + " (" + std::to_string(bv_size.byte_length) + " bytes from " +
+                         std::to_string(bv_size.byte_offset) + ") exceeds buffer " +
                          std::to_string(bv.buffer) + " (" + std::to_string(buffer_size) +
                          " bytes)");
   }
   Elements e;
-  e.stride = use_view_stride && bv.byteStride != 0 ? bv.byteStride : element_bytes;
-  e.first = model.buffers[bv.buffer].data.data() + bv.byteOffset + std::min(offset, bv.byteLength);
+  // A view's stride is at most 252 (checked with the document), an element at most 64 bytes.
+  e.stride = static_cast<size_t>(use_view_stride && bv_size.byte_stride != 0 ? bv_size.byte_stride
+                                                                             : element_bytes);
+  // Inside the buffer (checked), so within what a size_t counts.
+  e.first = model.buffers[bv.buffer].data.data() + bv_size.byte_offset +
+            std::min(offset, bv_size.byte_length);
   if (count == 0) return e;
   // The last element must end inside the view; written so that nothing can overflow.
-  const size_t room = bv.byteLength;
+  const uint64_t room = bv_size.byte_length;
   if (offset > room || element_bytes > room - offset ||
       (count - 1) > (room - offset - element_bytes) / e.stride) {
     return Status::error(what + ": " + std::to_string(count) + " elements of " +
@@ -91,12 +99,12 @@ Result<Elements> view_elements(const tinygltf::Model& model, int view, size_t of
   return e;
 }
 
-Status apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t width,
-                    const std::string& what, std::vector<double>* values) {
+Status apply_sparse(const GltfDocument& doc, const tinygltf::Accessor& a, uint64_t count,
+                    size_t width, const std::string& what, std::vector<double>* values) {
   const auto& sparse = a.sparse;
-  if (sparse.count < 1 || static_cast<size_t>(sparse.count) > a.count) {
+  if (sparse.count < 1 || static_cast<uint64_t>(sparse.count) > count) {
     return Status::error(what + ": sparse count " + std::to_string(sparse.count) + " outside 1.." +
-                         std::to_string(a.count));
+                         std::to_string(count));
   }
   const size_t n = static_cast<size_t>(sparse.count);
   const int index_type = sparse.indices.componentType;
@@ -110,18 +118,18 @@ Status apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, s
   }
   const int bytes = component_bytes(a.componentType);
   Result<Elements> indices =
-      view_elements(model, sparse.indices.bufferView, sparse.indices.byteOffset, n,
+      view_elements(doc, sparse.indices.bufferView, sparse.indices.byteOffset, n,
                     component_bytes(index_type), false, what + " sparse indices");
   if (!indices) return indices.status();
-  Result<Elements> data = view_elements(model, sparse.values.bufferView, sparse.values.byteOffset,
-                                        n, width * bytes, false, what + " sparse values");
+  Result<Elements> data = view_elements(doc, sparse.values.bufferView, sparse.values.byteOffset, n,
+                                        width * bytes, false, what + " sparse values");
   if (!data) return data.status();
   for (size_t i = 0; i < n; ++i) {
     const double target = component_value(indices->first + i * indices->stride, index_type, false);
-    if (target >= static_cast<double>(a.count)) {
+    if (target >= static_cast<double>(count)) {
       return Status::error(what + ": sparse index " +
                            std::to_string(static_cast<uint64_t>(target)) + " out of range (" +
-                           std::to_string(a.count) + " elements)");
+                           std::to_string(count) + " elements)");
     }
     const size_t row = static_cast<size_t>(target);
     for (size_t k = 0; k < width; ++k) {
@@ -132,14 +140,25 @@ Status apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, s
   return Status();
 }
 
+// count x width zeros. A length past what a size_t counts (32 bits in WebAssembly) throws
+// std::length_error, as std::vector does for a length it cannot hold, instead of wrapping.
+std::vector<double> zeros(uint64_t count, size_t width) {
+  std::vector<double> values;
+  if (count > values.max_size() / width) throw std::length_error("glTF accessor values");
+  values.resize(static_cast<size_t>(count) * width, 0.0);
+  return values;
+}
+
 }  // namespace
 
-Result<std::vector<double>> read_accessor(const tinygltf::Model& model, int index, int type) {
+Result<std::vector<double>> read_accessor(const GltfDocument& doc, int index, int type) {
+  const tinygltf::Model& model = doc.model;
   const std::string what = "accessor " + std::to_string(index);
   if (index < 0 || static_cast<size_t>(index) >= model.accessors.size()) {
     return Status::error(what + " does not exist");
   }
   const tinygltf::Accessor& a = model.accessors[index];
+  const uint64_t count = doc.accessors[index].count;
   if (a.type != type) {
     return Status::error(what + ": type " + std::to_string(a.type) + ", expected " +
                          std::to_string(type));
@@ -157,24 +176,24 @@ Result<std::vector<double>> read_accessor(const tinygltf::Model& model, int inde
 
   Elements e;
   if (a.bufferView >= 0) {
-    Result<Elements> view =
-        view_elements(model, a.bufferView, a.byteOffset, a.count, element_bytes, true, what);
+    Result<Elements> view = view_elements(doc, a.bufferView, doc.accessors[index].byte_offset,
+                                          count, element_bytes, true, what);
     if (!view) return view.status();
     e = view.value();
   } else {
     // Zeros backed by no data: bounded by the bytes the file holds, so no huge allocation.
-    size_t held = 0;
+    uint64_t held = 0;
     for (const tinygltf::Buffer& b : model.buffers) held += b.data.size();
-    if (a.count > held) {
-      return Status::error(what + ": " + std::to_string(a.count) +
+    if (count > held) {
+      return Status::error(what + ": " + std::to_string(count) +
                            " elements with no buffer view, more than the file's " +
                            std::to_string(held) + " buffer bytes");
     }
   }
 
-  std::vector<double> values(a.count * width, 0.0);
+  std::vector<double> values = zeros(count, width);
   if (e.first) {
-    for (size_t i = 0; i < a.count; ++i) {
+    for (size_t i = 0; i < values.size() / width; ++i) {
       for (size_t k = 0; k < width; ++k) {
         values[i * width + k] =
             component_value(e.first + i * e.stride + k * bytes, a.componentType, a.normalized);
@@ -182,7 +201,7 @@ Result<std::vector<double>> read_accessor(const tinygltf::Model& model, int inde
     }
   }
   if (a.sparse.isSparse) {
-    if (Status s = apply_sparse(model, a, width, what, &values); !s) return s;
+    if (Status s = apply_sparse(doc, a, count, width, what, &values); !s) return s;
   }
   return values;
 }

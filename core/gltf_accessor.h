@@ -5,14 +5,15 @@
 
 #include <vector>
 
+#include "core/gltf_document.h"
 #include "core/status.h"
-#include "core/tinygltf_config.h"
 
 namespace hexcut {
 
 // Accessor `index` as count x components doubles (row by row), `type` being the
 // TINYGLTF_TYPE_* it must have. Handles byteStride, normalised integers and sparse
-// substitution; an accessor with no buffer view reads as zeros (then sparse values).
-Result<std::vector<double>> read_accessor(const tinygltf::Model& model, int index, int type);
+// substitution; an accessor with no buffer view reads as zeros (then sparse values). Sizes are
+// checked as the file declares them (doc.views, doc.accessors), never as tinygltf's size_t.
+Result<std::vector<double>> read_accessor(const GltfDocument& doc, int index, int type);
 
 }  // namespace hexcut

@@ -192,6 +192,42 @@ Status resolve_buffers(json* doc, const GlbChunks* glb, const ExternalBufferRead
   return Status();
 }
 
+// `o[key]` if it is an unsigned integer, else 0: what tinygltf reads into a size_t, unwrapped.
+uint64_t declared(const json& o, const char* key) {
+  const json* value = member(o, key);
+  return value && value->is_number_unsigned() ? value->get<uint64_t>() : 0;
+}
+
+// The 64-bit sizes of every buffer view and accessor. The strides and component types tinygltf
+// refuses are refused here first, so that its checks never judge a size_t copy that wrapped.
+Status read_declared_sizes(const json& doc, GltfDocument* out) {
+  if (const json* views = member(doc, "bufferViews"); views && views->is_array()) {
+    for (const json& view : *views) {
+      const GltfViewSizes sizes{declared(view, "byteOffset"), declared(view, "byteLength"),
+                                declared(view, "byteStride")};
+      if (sizes.byte_stride > 252 || sizes.byte_stride % 4 != 0) {
+        return Status::error("buffer view " + std::to_string(out->views.size()) + ": byteStride " +
+                             std::to_string(sizes.byte_stride) +
+                             " is not a multiple of 4 up to 252");
+      }
+      out->views.push_back(sizes);
+    }
+  }
+  if (const json* accessors = member(doc, "accessors"); accessors && accessors->is_array()) {
+    for (const json& accessor : *accessors) {
+      const json* type = member(accessor, "componentType");
+      if (type && type->is_number_unsigned() &&
+          (type->get<uint64_t>() < TINYGLTF_COMPONENT_TYPE_BYTE ||
+           type->get<uint64_t>() > TINYGLTF_COMPONENT_TYPE_DOUBLE)) {
+        return Status::error("accessor " + std::to_string(out->accessors.size()) +
+                             ": componentType " + type->dump() + " is not a glTF component type");
+      }
+      out->accessors.push_back({declared(accessor, "byteOffset"), declared(accessor, "count")});
+    }
+  }
+  return Status();
+}
+
 const char* const kUndecodable[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
                                     "KHR_meshopt_compression"};
 
@@ -317,6 +353,7 @@ Result<GltfDocument> parse_gltf_document(std::string_view bytes,
   if (Status s = resolve_buffers(&doc, is_glb ? &glb : nullptr, read_external, &files); !s) {
     return s;
   }
+  if (Status s = read_declared_sizes(doc, &out); !s) return s;
   const std::string prepared = doc.dump();
 
   tinygltf::TinyGLTF loader;

@@ -73,7 +73,8 @@ bool is_triangle_mode(int mode) {
 
 class SceneReader {
  public:
-  explicit SceneReader(const tinygltf::Model& model) : m_(model), reached_(model.nodes.size(), 0) {}
+  explicit SceneReader(const GltfDocument& doc)
+      : doc_(doc), m_(doc.model), reached_(doc.model.nodes.size(), 0) {}
 
   Result<GltfTriangles> read() {
     Result<std::vector<int>> roots = scene_roots();
@@ -166,7 +167,7 @@ class SceneReader {
     ++triangle_primitives_;
 
     RawSurface surface{name, {}, {}};
-    Result<std::vector<double>> xyz = read_accessor(m_, position->second, TINYGLTF_TYPE_VEC3);
+    Result<std::vector<double>> xyz = read_accessor(doc_, position->second, TINYGLTF_TYPE_VEC3);
     if (!xyz) return xyz.status();
     const size_t vertices = xyz->size() / 3;
     if (vertices > static_cast<size_t>(std::numeric_limits<int32_t>::max())) {
@@ -215,7 +216,7 @@ class SceneReader {
         a.normalized) {
       return Status::error("indices are not unsigned bytes, shorts or ints");
     }
-    Result<std::vector<double>> indices = read_accessor(m_, prim.indices, TINYGLTF_TYPE_SCALAR);
+    Result<std::vector<double>> indices = read_accessor(doc_, prim.indices, TINYGLTF_TYPE_SCALAR);
     if (!indices) return indices.status();
     sequence.reserve(indices->size());
     for (double i : indices.value()) {
@@ -228,6 +229,7 @@ class SceneReader {
     return sequence;
   }
 
+  const GltfDocument& doc_;
   const tinygltf::Model& m_;
   std::vector<char> reached_;
   int64_t triangle_primitives_ = 0;
@@ -247,7 +249,7 @@ bool looks_like_gltf(std::string_view bytes) {
 Result<GltfTriangles> read_gltf(std::string_view bytes, const ExternalBufferReader& read_external) {
   Result<GltfDocument> doc = parse_gltf_document(without_bom(bytes), read_external);
   if (!doc) return doc.status();
-  Result<GltfTriangles> triangles = SceneReader(doc->model).read();
+  Result<GltfTriangles> triangles = SceneReader(doc.value()).read();
   if (!triangles) return triangles.status();
   std::vector<std::string>& warnings = doc->warnings;  // the document's come first
   warnings.insert(warnings.end(), triangles->warnings.begin(), triangles->warnings.end());

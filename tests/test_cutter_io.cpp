@@ -397,15 +397,11 @@ TEST_CASE("cutter_io: hostile glTF sizes and structures are clean errors") {
   const auto fails_with = [](const std::string& bytes, const std::string& part) {
     check_fails(bytes, "hostile.glb", part);
   };
-  // tinygltf keeps sizes in size_t, which is 32 bits in WebAssembly: values of 2^31 and more
-  // wrap before the loader's checks see them there (an open defect, see the issue notes).
-#ifndef __EMSCRIPTEN__
   SECTION("an accessor claiming 2^31 indices") {
     GltfBuilder b = cube_gltf();
     b.doc["accessors"][1]["count"] = 1ull << 31;
     fails_with(b.glb(), "accessor 1: 2147483648 elements of 4 bytes from offset 0 exceed");
   }
-#endif
   SECTION("a buffer larger than the file") {
     GltfBuilder b = cube_gltf();
     json doc = json::parse(b.gltf());
@@ -414,13 +410,11 @@ TEST_CASE("cutter_io: hostile glTF sizes and structures are clean errors") {
     fails_with(glb_bytes(doc.dump(), b.bin),
                "buffer 0 declares 1099511627776 bytes, the BIN chunk holds 240");
   }
-#ifndef __EMSCRIPTEN__
   SECTION("a buffer view past its buffer") {
     GltfBuilder b = cube_gltf();
     b.doc["bufferViews"][1]["byteOffset"] = 1ull << 33;
     fails_with(b.glb(), "buffer view 1 (144 bytes from 8589934592) exceeds buffer 0 (240 bytes)");
   }
-#endif
   SECTION("a BIN chunk past the end of the file") {
     std::string glb = cube_gltf().glb();
     const size_t json_length =

@@ -131,13 +131,37 @@ TEST_CASE("hostile: random damage of every reader's files gives sound outcomes")
 }
 
 TEST_CASE("hostile: declared sizes that overflow or outgrow the file are refused") {
-  // tinygltf keeps sizes in size_t, which is 32 bits in WebAssembly: values of 2^31 and more
-  // wrap before the loader's checks see them there (an open defect, see the issue notes).
-#ifndef __EMSCRIPTEN__
+  // tinygltf keeps sizes in size_t, 32 bits in WebAssembly, where 2^32 + 3 would be 3: the
+  // loader checks the sizes the JSON declares, so both builds refuse alike, in the same words.
   SECTION("an index count that wraps 32-bit arithmetic (2^32 + 3)") {
     GltfBuilder b = cube();
     b.doc["accessors"][1]["count"] = (1ull << 32) + 3;
-    CHECK(has(refusal(b.glb(), "wrap.glb"), "accessor 1"));
+    CHECK(refusal(b.glb(), "wrap.glb") ==
+          "wrap.glb: mesh 'cube' primitive 0: accessor 1: 4294967299 elements of 4 bytes from "
+          "offset 0 exceed buffer view 1 (144 bytes)");
+  }
+  SECTION("a buffer view 2^32 bytes longer than its buffer") {
+    GltfBuilder b = cube();
+    b.doc["bufferViews"][0]["byteLength"] = (1ull << 32) + 96;
+    CHECK(has(refusal(b.glb(), "long.glb"),
+              "primitive 0: buffer view 0 (4294967392 bytes from 0) exceeds buffer 0 (240 bytes)"));
+  }
+  SECTION("2^32 + 8 positions with no buffer view") {
+    GltfBuilder b = cube();
+    b.doc["accessors"][0].erase("bufferView");
+    b.doc["accessors"][0]["count"] = (1ull << 32) + 8;
+    CHECK(has(refusal(b.glb(), "zeros.glb"),
+              "accessor 0: 4294967304 elements with no buffer view, more than the file's 240"));
+  }
+  SECTION("a byte stride of 2^32 + 12, and a component type of 2^32 + 5126") {
+    GltfBuilder b = cube();
+    b.doc["bufferViews"][0]["byteStride"] = (1ull << 32) + 12;
+    CHECK(refusal(b.glb(), "stride.glb") ==
+          "stride.glb: buffer view 0: byteStride 4294967308 is not a multiple of 4 up to 252");
+    GltfBuilder c = cube();
+    c.doc["accessors"][0]["componentType"] = (1ull << 32) + 5126;
+    CHECK(refusal(c.glb(), "type.glb") ==
+          "type.glb: accessor 0: componentType 4294972422 is not a glTF component type");
   }
   SECTION("an offset near 2^64 whose sum with the size wraps") {
     GltfBuilder b = cube();
@@ -163,7 +187,6 @@ TEST_CASE("hostile: declared sizes that overflow or outgrow the file are refused
     b.doc["bufferViews"][0]["byteStride"] = 1ull << 31;
     refusal(b.glb(), "stride.glb");
   }
-#endif
   SECTION("a GLB header declaring 4 GiB") {
     std::string glb = cube().glb();
     std::memset(&glb[8], 0xFF, 4);
