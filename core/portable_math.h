@@ -8,4 +8,8 @@ namespace hexcut {
 // atan2(y, x), accurate to about 1e-15.
 double portable_atan2(double y, double x);
 
+// The cube root, correctly rounded (to nearest): the one double nearest the exact root, so the
+// same in every build. ±0, ±infinity and NaN come back as they are.
+double portable_cbrt(double x);
+
 }  // namespace hexcut

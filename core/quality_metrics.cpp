@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/portable_math.h"
+
 namespace hexcut {
 namespace {
 
@@ -78,7 +80,7 @@ double min_corner_shape(const double (&alpha2)[8], const double (&frobenius2)[8]
   double min_shape = kInf;
   if (!normal) {
     for (int k = 0; k < 8; ++k)
-      min_shape = std::min(min_shape, 3 * std::cbrt(alpha2[k]) / frobenius2[k]);
+      min_shape = std::min(min_shape, 3 * portable_cbrt(alpha2[k]) / frobenius2[k]);
     return min_shape;
   }
   const double cutoff = *std::min_element(r, r + 8) * (1 + 1e-9);
@@ -92,7 +94,7 @@ double min_corner_shape(const double (&alpha2)[8], const double (&frobenius2)[8]
         done[j] = true;
       }
     }
-    min_shape = std::min(min_shape, 3 * std::cbrt(alpha2[k]) / f);
+    min_shape = std::min(min_shape, 3 * portable_cbrt(alpha2[k]) / f);
   }
   return min_shape;
 }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/grid.h"
+#include "core/portable_math.h"
 #include "core/quality.h"
 #include "core/quality_fields.h"
 
@@ -47,7 +48,7 @@ double plain_shape(const HexCorners& p) {
     const double alpha = a.dot(b.cross(c));
     if (!(alpha > 0)) return 0;
     const double f = a.squaredNorm() + b.squaredNorm() + c.squaredNorm();
-    shape = std::min(shape, 3 * std::cbrt(alpha * alpha) / f);
+    shape = std::min(shape, 3 * portable_cbrt(alpha * alpha) / f);
   }
   return std::min(shape, 1.0);
 }
