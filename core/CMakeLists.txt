@@ -29,6 +29,7 @@ add_library(hexcut_core
   quality_fields.cpp
   # The cutting pipeline.
   cut.cpp
+  cut_guards.cpp
   cut_report.cpp
   cell_labels.cpp
   fit_mesh.cpp
@@ -40,6 +41,7 @@ add_library(hexcut_core
   projection_surfaces.cpp
   surface_query.cpp
   tri_surface_components.cpp
+  triangle_box.cpp
   triangle_geometry.cpp
 )
 target_include_directories(hexcut_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

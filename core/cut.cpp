@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/cell_labels.h"
+#include "core/cut_guards.h"
 #include "core/fit_mesh.h"
 #include "core/grid.h"
 #include "core/grid_field.h"
@@ -85,8 +86,10 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     return !cancelled;
   };
 
+  if (Status s = check_cut_options(options); !s) return s;
   // Cutters: one per connected piece; closed pieces form a union, open ones split the block.
   std::vector<TriSurface> cutters;
+  std::vector<int32_t> source;  // per piece: its input cutter
   int64_t triangles = 0;
   for (const TriSurface& surface : input_cutters) {
     if (surface.triangles.empty())
@@ -94,6 +97,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     for (TriSurface& piece : split_components(surface)) {
       triangles += static_cast<int64_t>(piece.triangles.size());
       cutters.push_back(std::move(piece));
+      source.push_back(static_cast<int32_t>(&surface - input_cutters.data()));
     }
   }
   if (cutters.empty()) return Status::error("cut: no cutting surfaces given");
@@ -129,6 +133,9 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         std::to_string(grid.nz) + " would need about " +
         std::to_string(static_cast<int64_t>(memory / 1e6)) + " MB, more than the limit of " +
         std::to_string(static_cast<int64_t>(options.memory_limit_bytes / 1e6)) + " MB");
+  const CutterPieces pieces{input_cutters, cutters, source};
+  if (Status s = check_cutters_meet_box(pieces, grid.box, result.warnings); !s) return s;
+  if (Status s = check_self_intersections(pieces, options.keep, result.warnings); !s) return s;
   result.stats.grid_hexes = grid.num_cells();
   result.stats.box = grid.box;
   result.stats.nx = grid.nx;

@@ -57,12 +57,18 @@ Result<GridSpec> grid_spec(const Box& box, int64_t nx, int64_t ny, int64_t nz) {
   return spec;
 }
 
-Result<GridSpec> grid_spec_from_cells(const Box& box, int64_t cells) {
-  if (Status s = validate_box(box); !s) return s;
-  if (cells < 1) return Status::error("cells: must be at least 1 (got " + std::to_string(cells) + ")");
+Status validate_cell_count(int64_t cells) {
+  if (cells < 1)
+    return Status::error("cells: must be at least 1 (got " + std::to_string(cells) + ")");
   if (cells > 100'000) {
     return Status::error("cells: " + std::to_string(cells) + " along the longest side is absurd");
   }
+  return Status();
+}
+
+Result<GridSpec> grid_spec_from_cells(const Box& box, int64_t cells) {
+  if (Status s = validate_box(box); !s) return s;
+  if (Status s = validate_cell_count(cells); !s) return s;
   const Vec3 size = box.size();
   const double h = size.maxCoeff() / static_cast<double>(cells);
   int64_t n[3];

@@ -36,6 +36,8 @@ inline constexpr int64_t kMaxGridCells = 200'000'000;
 Result<GridSpec> grid_spec_from_cells(const Box& box, int64_t cells);
 // Explicit cell counts per axis.
 Result<GridSpec> grid_spec(const Box& box, int64_t nx, int64_t ny, int64_t nz);
+// Checks a count of cells along the longest side: from 1 to 100000.
+Status validate_cell_count(int64_t cells);
 // Checks a box: finite corners and extents, every axis at least 1e-12 of the longest.
 Status validate_box(const Box& box);
 

@@ -58,4 +58,12 @@ TriSurface z_sheet(double height, double half, int divisions) {
   return s;
 }
 
+TriSurface merged(const TriSurface& a, const TriSurface& b) {
+  TriSurface s = a;
+  const int32_t offset = static_cast<int32_t>(a.vertices.size());
+  s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  return s;
+}
+
 }  // namespace hexcut::test

@@ -1,5 +1,5 @@
-// Hostile options and cutters for the cutting pipeline: each is a clear error (or, for the
-// cases marked [!mayfail], what the pipeline should say once it checks for them).
+// Hostile options and cutters for the cutting pipeline: each is a clear error, or a warning
+// where the cut can still be honest.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -69,13 +69,15 @@ TEST_CASE("hostile cut: zero-volume, inverted and non-finite boxes") {
 }
 
 TEST_CASE("hostile cut: cell counts of zero, below zero, absurd, or too big for memory") {
+  // The cell count is checked before the default box's margin is measured in cells.
   for (int64_t cells : {0, -7}) {
     CutOptions o = small(cells);
-    check_refused({sphere()}, o, std::to_string(cells) + " cells");  // the default box's margin
+    check_refused({sphere()}, o, "cells: must be at least 1 (got " + std::to_string(cells) + ")");
     o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-    check_refused({sphere()}, o, "cells: must be at least 1");
+    check_refused({sphere()}, o, "cells: must be at least 1 (got " + std::to_string(cells) + ")");
   }
-  check_refused({sphere()}, small(int64_t{1} << 40), "absurd");
+  check_refused({sphere()}, small(int64_t{1} << 40),
+                "cells: 1099511627776 along the longest side is absurd");
   // 500^3 cells: within the grid limit, far beyond the default 8 GB of memory.
   CutOptions o = small(500);
   o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
@@ -97,42 +99,108 @@ TEST_CASE("hostile cut: NaN and negative margins") {
   check_refused({sphere()}, o, "leave no room");
 }
 
-TEST_CASE("hostile cut: a NaN or negative memory limit is refused as such", "[!mayfail]") {
-  for (double limit : {kNaN, -1.0}) {
+TEST_CASE("hostile cut: a NaN, infinite, zero or negative memory limit is refused as such") {
+  for (const auto& [limit, text] :
+       {std::pair{kNaN, "nan"}, {kInf, "inf"}, {0.0, "0"}, {-1.0, "-1"}}) {
     CutOptions o = small();
     o.memory_limit_bytes = limit;
-    check_refused({sphere()}, o, "memory");
+    check_refused({sphere()}, o,
+                  std::string("memory_limit_bytes: must be a positive, finite number of bytes "
+                              "(got ") +
+                      text + ")");
   }
 }
 
-TEST_CASE("hostile cut: a cutter entirely outside the box is named", "[!mayfail]") {
+TEST_CASE("hostile cut: negative smoothing sweeps and crease angles out of (0, 180]") {
+  CutOptions o = small();
+  o.smooth_iterations = -1;
+  check_refused({sphere()}, o, "smooth_iterations: must not be negative (got -1)");
+  for (const auto& [angle, text] : {std::pair{kNaN, "nan"}, {0.0, "0"}, {181.0, "181"}}) {
+    o = small();
+    o.crease_degrees = angle;
+    check_refused({sphere()}, o,
+                  std::string("crease_degrees: expected degrees in (0, 180] (got ") + text + ")");
+  }
+}
+
+TEST_CASE("hostile cut: a cutter that misses the box is named; if none meets it, refused") {
   CutOptions o = small();
   o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
   TriSurface far = icosphere(Vec3(3, 0, 0), 0.35, 1);
   far.name = "far";
-  Result<CutResult> r = cut({far}, o);
-  // Either refused or warned, naming the cutter.
-  const std::string phrase = "cutter 'far' does not intersect the box";
-  if (r.ok()) {
-    CHECK(any_has(r->warnings, phrase));
-  } else {
-    CHECK(r.message().find(phrase) != std::string::npos);
-  }
+  check_refused({far}, o,
+                "cut: no cutter meets the box (-0.5, -0.5, -0.5)..(0.5, 0.5, 0.5), so nothing "
+                "would be cut; cutter 'far' does not intersect the box (it lies entirely outside)");
+  // A closed cutter around the whole box does not cut it either.
+  TriSurface around = icosphere(Vec3::Zero(), 2, 1);
+  around.name = "around";
+  check_refused({around}, o, "cutter 'around' does not intersect the box (the box lies inside it)");
+  // Beside one that meets it, the cut goes on: the same mesh, with a warning.
+  TriSurface inner = sphere();
+  inner.name = "inner";
+  Result<CutResult> alone = cut({inner}, o);
+  Result<CutResult> both = cut({far, inner}, o);
+  REQUIRE(alone.ok());
+  REQUIRE(both.ok());
+  CHECK(both->warnings ==
+        std::vector<std::string>{"cutter 'far' does not intersect the box (it lies entirely "
+                                 "outside); it is ignored"});
+  CHECK(alone->warnings.empty());
+  CHECK(both->mesh.positions == alone->mesh.positions);
+  CHECK(both->mesh.hex_verts == alone->mesh.hex_verts);
+  // Touching the box counts as meeting it: a sheet in its top face, a sphere touching a side.
+  CutOptions all = o;
+  all.keep = Keep::kAll;
+  CHECK(cut({z_sheet(0.5, 0.6, 3)}, all).ok());
+  TriSurface touching = icosphere(Vec3(0.85, 0, 0), 0.35, 1);
+  Result<CutResult> touch = cut({touching, inner}, o);
+  REQUIRE(touch.ok());
+  CHECK(touch->warnings.empty());
 }
 
-TEST_CASE("hostile cut: a self-intersecting closed cutter is refused or warned", "[!mayfail]") {
+TEST_CASE("hostile cut: a self-intersecting closed cutter is refused for keep inside/outside") {
   TriSurface dented = sphere();
   dented.vertices[0] = -1.6 * dented.vertices[0];
   dented.name = "dented";
-  REQUIRE(find_self_intersections(dented).pairs > 0);
-  Result<CutResult> r = cut({dented}, small());
-  const std::string phrase = "'dented'";
-  if (r.ok()) {
-    CHECK(any_has(r->warnings, "self-intersect"));
-    CHECK(any_has(r->warnings, phrase));
-  } else {
-    CHECK(r.message().find("self-intersect") != std::string::npos);
+  const SelfIntersections found = find_self_intersections(dented);
+  REQUIRE(found.pairs > 0);
+  const std::string where = "cutter 'dented' is self-intersecting: its triangles " +
+                            std::to_string(found.first[0][0]) + " and " +
+                            std::to_string(found.first[0][1]) + " cross near (";
+  const std::string count = " (" + std::to_string(found.pairs) + " pairs in all)";
+  for (Keep keep : {Keep::kOutside, Keep::kInside}) {
+    CutOptions o = small();
+    o.keep = keep;
+    check_refused({dented}, o, where);
+    check_refused({dented}, o, count + ": a closed cutter that crosses itself has no well-defined");
   }
+  // Keep all meshes it, and says where the regions may be wrong.
+  CutOptions o = small();
+  o.keep = Keep::kAll;
+  Result<CutResult> r = cut({dented}, o);
+  REQUIRE(r.ok());
+  REQUIRE(r->warnings.size() == 1);
+  CHECK(r->warnings[0].rfind(where, 0) == 0);
+  CHECK(r->warnings[0].find(count + "; its inside is ambiguous") != std::string::npos);
+  // Triangles are numbered in the cutter as given, also when it has several components.
+  TriSurface two = merged(icosphere(Vec3(0.2, 0.2, 0.2), 0.1, 1), dented);
+  two.name = "dented";
+  const int32_t offset = static_cast<int32_t>(two.triangles.size() - dented.triangles.size());
+  Result<CutResult> r2 = cut({two}, small());
+  REQUIRE_FALSE(r2.ok());
+  CHECK(r2.message().rfind("cutter 'dented' is self-intersecting: its triangles " +
+                               std::to_string(found.first[0][0] + offset) + " and " +
+                               std::to_string(found.first[0][1] + offset) + " cross near (",
+                           0) == 0);
+}
+
+TEST_CASE("hostile cut: two closed cutters crossing each other are a union, not refused") {
+  TriSurface a = sphere(), b = icosphere(Vec3(0.2, 0, 0), 0.3, 2);
+  a.name = "a";
+  b.name = "b";
+  Result<CutResult> r = cut({merged(a, b)}, small());
+  REQUIRE(r.ok());
+  CHECK(r->warnings.empty());
 }
 
 TEST_CASE("determinism: the same cut twice writes the same bytes") {

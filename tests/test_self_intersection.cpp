@@ -19,15 +19,6 @@ TriSurface surface(std::vector<Vec3> vertices, std::vector<std::array<int32_t, 3
   return s;
 }
 
-// Both surfaces as one (no welding): what a soup of two parts looks like.
-TriSurface merged(const TriSurface& a, const TriSurface& b) {
-  TriSurface s = a;
-  const int32_t offset = static_cast<int32_t>(a.vertices.size());
-  s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (auto t : b.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-  return s;
-}
-
 // The icosphere with one vertex pulled through to the far side: its fan pierces the sphere.
 TriSurface dented_sphere() {
   TriSurface s = icosphere(Vec3::Zero(), 0.35, 2);

@@ -204,10 +204,28 @@ def cut():
     odd = work(os.fsdecode(b"\xe9.vtk"))
     rc, text, err = run("cut", sphere, "--cells", "8", "-o", odd, "--json")
     check(rc == 0 and json.loads(text)["output"].endswith("\ufffd.vtk"), f"cut to a non-UTF-8 path: {rc} {err!r}")
-    # A self-intersecting closed cutter is loaded with a note saying so.
-    rc, _, err = run("cut", write("dented.stl", dented_cube_stl()), "--cells", "8", "-o", out)
-    check("self-intersecting" in err or "self-intersect" in err,
-          f"cut dented.stl: no word of the self-intersection (exit {rc}): {err!r}")
+    # A self-intersecting closed cutter: refused where its inside decides (the note of the loader
+    # first), meshed with a warning for keep all.
+    dented = write("dented.stl", dented_cube_stl())
+    crossing = "cutter 'dented' is self-intersecting: its triangles 0 and 3 cross near ("
+    for keep in ("outside", "inside"):
+        refused(["cut", dented, "--keep", keep, "--cells", "8", "-o", out], 1,
+                "part 'dented': self-intersecting", crossing, "no well-defined inside", "keep all")
+    rc, text, err = run("cut", dented, "--keep", "all", "--cells", "8", "-o", work("all.vtk"), "--json")
+    check(rc in (0, 3) and any(w.startswith(crossing) for w in json.loads(text)["warnings"]),
+          f"cut dented.stl --keep all: exit {rc}, no warning of the crossing: {text[-500:]!r} {err!r}")
+    # Cutters that miss the box: refused when none meets it, a warning for each one that does not.
+    torus = os.path.join(MODELS, "torus.glb")
+    refused(["cut", sphere, torus, "--box", "5,5,5,6,6,6", "-o", out], 1,
+            "no cutter meets the box (5, 5, 5)..(6, 6, 6)",
+            "cutter 'sphere' does not intersect the box (it lies entirely outside)",
+            "cutter 'torus' does not intersect the box (it lies entirely outside)")
+    refused(["cut", sphere, "--box", "-0.1,-0.1,-0.1,0.1,0.1,0.1", "-o", out], 1,
+            "cutter 'sphere' does not intersect the box (the box lies inside it)")
+    rc, text, err = run("cut", sphere, write("far.stl", binary_stl([(p[0] + 5, p[1], p[2]) for p in CUBE], CUBE_TRIANGLES)),
+                        "--box", "-0.5,-0.5,-0.5,0.5,0.5,0.5", "--cells", "8", "-o", work("far.vtk"), "--json")
+    check(rc == 0 and json.loads(text)["warnings"] == ["cutter 'far' does not intersect the box (it lies entirely outside); it is ignored"],
+          f"cut sphere + far cube: exit {rc}: {text[-500:]!r} {err!r}")
 
 
 def determinism():

@@ -1,0 +1,130 @@
+#include "core/cut_guards.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/grid.h"
+#include "core/self_intersection.h"
+#include "core/surface_query.h"
+#include "core/triangle_box.h"
+
+namespace hexcut {
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+std::string point_text(const Vec3& p) {
+  return "(" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + ")";
+}
+
+bool surface_meets_box(const TriSurface& s, const Box& box) {
+  for (const auto& t : s.triangles) {
+    const Vec3 &a = s.vertices[t[0]], &b = s.vertices[t[1]], &c = s.vertices[t[2]];
+    const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+    if ((lo.array() > box.hi.array()).any() || (hi.array() < box.lo.array()).any()) continue;
+    if (triangle_meets_box(a, b, c, box)) return true;
+  }
+  return false;
+}
+
+// The index in `whole` of a triangle of its component `piece`: components copy the corners
+// exactly, in order.
+int32_t triangle_in(const TriSurface& whole, const TriSurface& piece, int32_t triangle) {
+  if (whole.triangles.size() == piece.triangles.size()) return triangle;
+  const auto& t = piece.triangles[triangle];
+  for (size_t w = 0; w < whole.triangles.size(); ++w) {
+    const auto& u = whole.triangles[w];
+    bool same = true;
+    for (int k = 0; k < 3; ++k) same &= whole.vertices[u[k]] == piece.vertices[t[k]];
+    if (same) return static_cast<int32_t>(w);
+  }
+  return triangle;  // unreachable for a true component
+}
+
+Vec3 centroid(const TriSurface& s, int32_t triangle) {
+  const auto& t = s.triangles[triangle];
+  return (s.vertices[t[0]] + s.vertices[t[1]] + s.vertices[t[2]]) / 3;
+}
+
+}  // namespace
+
+Status check_cut_options(const CutOptions& options) {
+  if (Status s = validate_cell_count(options.cells); !s) return s;
+  const double limit = options.memory_limit_bytes;
+  if (!(limit > 0) || !std::isfinite(limit))
+    return Status::error("memory_limit_bytes: must be a positive, finite number of bytes (got " +
+                         number(limit) + ")");
+  if (options.smooth_iterations < 0)
+    return Status::error("smooth_iterations: must not be negative (got " +
+                         std::to_string(options.smooth_iterations) + ")");
+  if (!(options.crease_degrees > 0 && options.crease_degrees <= 180))
+    return Status::error("crease_degrees: expected degrees in (0, 180] (got " +
+                         number(options.crease_degrees) + ")");
+  return Status();
+}
+
+Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
+                              std::vector<std::string>& warnings) {
+  std::vector<uint8_t> meets(cutters.inputs.size(), 0), holds_box(cutters.inputs.size(), 0);
+  const Vec3 centre = (box.lo + box.hi) / 2;
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    const TriSurface& piece = cutters.pieces[p];
+    if (surface_meets_box(piece, box)) {
+      meets[cutters.source[p]] = 1;
+    } else if (piece.closed && SurfaceQuery(piece).winding_number(centre) > 0.5) {
+      holds_box[cutters.source[p]] = 1;
+    }
+  }
+  std::vector<std::string> missing;
+  for (size_t i = 0; i < cutters.inputs.size(); ++i)
+    if (!meets[i])
+      missing.push_back("cutter '" + cutters.inputs[i].name + "' does not intersect the box (" +
+                        (holds_box[i] ? "the box lies inside it" : "it lies entirely outside") +
+                        ")");
+  if (missing.size() == cutters.inputs.size()) {
+    std::string message = "cut: no cutter meets the box " + point_text(box.lo) + ".." +
+                          point_text(box.hi) + ", so nothing would be cut";
+    for (const std::string& m : missing) message += "; " + m;
+    return Status::error(message);
+  }
+  for (std::string& m : missing) warnings.push_back(m + "; it is ignored");
+  return Status();
+}
+
+Status check_self_intersections(const CutterPieces& cutters, Keep keep,
+                                std::vector<std::string>& warnings) {
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    const TriSurface& piece = cutters.pieces[p];
+    const TriSurface& input = cutters.inputs[cutters.source[p]];
+    const SelfIntersections found = find_self_intersections(piece);
+    const std::string cutter = "cutter '" + input.name + "'";
+    if (found.pairs == 0) {
+      if (!found.complete)
+        warnings.push_back(cutter +
+                           ": too many overlapping triangles to check for self-intersection");
+      continue;
+    }
+    const auto [a, b] = found.first[0];
+    const std::string where = cutter + " is self-intersecting: its triangles " +
+                              std::to_string(triangle_in(input, piece, a)) + " and " +
+                              std::to_string(triangle_in(input, piece, b)) + " cross near " +
+                              point_text(centroid(piece, a)) + " (" +
+                              (found.complete ? "" : "at least ") + std::to_string(found.pairs) +
+                              (found.pairs == 1 ? " pair" : " pairs") + " in all)";
+    if (!piece.closed) {
+      warnings.push_back(where + "; it folds over itself, so its sides may be mixed up there");
+    } else if (keep == Keep::kAll) {
+      warnings.push_back(where + "; its inside is ambiguous, so the regions may be wrong there");
+    } else {
+      return Status::error(where + ": a closed cutter that crosses itself has no well-defined " +
+                           "inside to keep or remove (repair it, or use keep all)");
+    }
+  }
+  return Status();
+}
+
+}  // namespace hexcut

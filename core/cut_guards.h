@@ -1,0 +1,39 @@
+// What the cut refuses or warns about before any work: options out of range, cutters that do
+// not meet the box (a whole block handed back as if cut would mislead), and closed cutters that
+// cross themselves (their inside is ambiguous).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/cut.h"
+#include "core/status.h"
+#include "core/tri_surface.h"
+#include "core/vec.h"
+
+namespace hexcut {
+
+// The cutters as given and the pieces the pipeline cuts with (their connected components):
+// pieces[i] is a component of inputs[source[i]].
+struct CutterPieces {
+  const std::vector<TriSurface>& inputs;
+  const std::vector<TriSurface>& pieces;
+  const std::vector<int32_t>& source;
+};
+
+// Options that need no cutters: the cell count first (the default box depends on it), the
+// memory limit, smoothing sweeps and the crease angle.
+Status check_cut_options(const CutOptions& options);
+
+// An error when no cutter meets the box; else a warning for each cutter that does not.
+Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
+                              std::vector<std::string>& warnings);
+
+// A closed piece that intersects itself is an error when `keep` needs its inside (inside or
+// outside), a warning for keep all; an open piece that does is a warning. Messages name the
+// cutter, a crossing pair of its triangles (indices into the cutter as given) and a point.
+Status check_self_intersections(const CutterPieces& cutters, Keep keep,
+                                std::vector<std::string>& warnings);
+
+}  // namespace hexcut
