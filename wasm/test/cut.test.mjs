@@ -6,7 +6,7 @@ import { join } from 'node:path';
 import { test } from 'node:test';
 
 import {
-  assertDeepClose, close, HexcutError, loadHexcut, model, modelsDir, readLegacyVtk, runNative, withTempDir,
+  assertSameDoubles, HexcutError, loadHexcut, model, modelsDir, readLegacyVtk, runNative, withTempDir,
 } from './helpers.mjs';
 
 const hexcut = await loadHexcut();
@@ -46,27 +46,21 @@ function wasmCut(files, params, onProgress) {
 function assertSameStructure(r, native, what) {
   assert.deepEqual(r.report.counts, native.report.counts, what);
   assert.deepEqual(r.report.options, native.report.options, what);
-  assertDeepClose(r.report.grid, native.report.grid, `${what} grid`);
+  assert.deepEqual(r.report.grid, native.report.grid, `${what} grid`);
   assert.deepEqual(r.report.warnings, native.report.warnings, what);
   assert.ok(Buffer.from(r.hexVerts.buffer).equals(Buffer.from(native.mesh.hexVerts.buffer)), `${what}: hexVerts`);
   assert.deepEqual(r.hexRegion, native.mesh.cellArrays.region, `${what}: regions`);
   assert.equal(r.positions.length, native.mesh.positions.length, `${what}: nodes`);
 }
 
-// The same geometry: positions, per-hex quality, quality report and check to FLOAT_TOLERANCE.
-// Returns how many coordinates are bit-identical.
+// The same geometry, bit for bit: positions, per-hex quality, quality report and check.
 function assertSameGeometry(r, native, what) {
-  let identical = 0;
-  for (let i = 0; i < r.positions.length; i++) {
-    if (Object.is(r.positions[i], native.mesh.positions[i])) identical++;
-    else assert.ok(close(r.positions[i], native.mesh.positions[i]), `${what}: coordinate ${i}: ${r.positions[i]} vs ${native.mesh.positions[i]}`);
-  }
+  assertSameDoubles(r.positions, native.mesh.positions, `${what}: positions`);
   for (const m of hexcut.metrics) {
-    assertDeepClose(Array.from(r.quality[m.field]), Array.from(native.mesh.cellArrays[m.key]), `${what} ${m.key}`);
+    assertSameDoubles(r.quality[m.field], native.mesh.cellArrays[m.key], `${what} ${m.key}`);
   }
-  assertDeepClose(r.stats, native.report.quality, `${what} quality`);
+  assert.deepEqual(r.stats, native.report.quality, `${what} quality`);
   assert.deepEqual(r.check, native.report.check, what);
-  return identical;
 }
 
 // Both cuts of a case, made once for its two tests.
@@ -81,15 +75,6 @@ function cutBoth(files, params) {
   return cuts.get(key);
 }
 
-// The geometry still drifts apart between the builds (by up to half a cell after smoothing,
-// which amplifies last-bit differences; wavy_sheet even before it): the BVH of
-// core/surface_query.cpp splits at equal centroids in an order that differs between libstdc++
-// and libc++, so equidistant triangles are found in another order, and Eigen's SSE2
-// reductions natively sum in another order than its scalar code in wasm. With both fixed (a
-// total order in the BVH split and leaves, EIGEN_DONT_VECTORIZE natively) every case here was
-// measured bit-identical; until then the geometry tests are todo.
-const DRIFT = 'native/wasm geometry drift: BVH tie order (libstdc++ vs libc++), Eigen SSE2 sums';
-
 // Two tests per case: the mesh structure (always strict) and the geometry.
 function parityTests(files, params, check = () => {}) {
   const name = `cut ${files.join(' + ')} ${JSON.stringify(params)}`;
@@ -98,10 +83,9 @@ function parityTests(files, params, check = () => {}) {
     assertSameStructure(r, native, what);
     check(r);
   });
-  test(`${name}: same geometry as the native cut`, { todo: DRIFT }, (t) => {
+  test(`${name}: same geometry as the native cut`, () => {
     const { native, r, what } = cutBoth(files, params);
-    const identical = assertSameGeometry(r, native, what);
-    t.diagnostic(`${what}: ${r.hexVerts.length / 8} hexes; ${identical} of ${r.positions.length} coordinates bit-identical`);
+    assertSameGeometry(r, native, what);
   });
 }
 

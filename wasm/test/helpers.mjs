@@ -1,6 +1,7 @@
 // Shared by the JS API tests: the built module (HEXCUT_WASM_DIR, default build-wasm/wasm), the
 // shared test models, and the native CLI (HEXCUT_NATIVE_BUILD, default build) whose output is
 // the reference the wasm results must equal.
+import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -45,31 +46,22 @@ export function withTempDir(fn) {
   }
 }
 
-// Native and wasm agree to the last bit where the core uses only IEEE arithmetic; libm calls
-// (cbrt, atan2: glibc vs Emscripten's musl) and Eigen's SSE2 reductions in the native build
-// (summed in another order than its scalar code in wasm) may differ by an ulp or so.
-export const FLOAT_TOLERANCE = 1e-12;
-
-export function close(a, b) {
-  return a === b || Math.abs(a - b) <= FLOAT_TOLERANCE * Math.max(1, Math.abs(b));
-}
-
-// deepEqual, with numbers compared by close(); `path` names the first difference.
-export function assertDeepClose(actual, expected, path = '') {
-  if (typeof expected === 'number' && typeof actual === 'number') {
-    if (!close(actual, expected)) throw new Error(`${path}: ${actual} vs ${expected}`);
-    return;
+// Native and wasm compute the same bits: the core uses IEEE arithmetic only (its own cube root
+// and atan2, no libm ones; Eigen without SSE paths; BVH ties ordered by triangle index), so
+// results are compared exactly. Float64Arrays with the same bits (as Object.is: -0 is not 0),
+// else the number of differences and the first of them.
+export function assertSameDoubles(actual, expected, what) {
+  assert.equal(actual.length, expected.length, `${what}: length`);
+  let differing = 0;
+  let first = -1;
+  for (let i = 0; i < expected.length; i++) {
+    if (!Object.is(actual[i], expected[i])) {
+      differing++;
+      if (first < 0) first = i;
+    }
   }
-  if (expected === null || typeof expected !== 'object') {
-    if (actual !== expected) throw new Error(`${path}: ${JSON.stringify(actual)} vs ${JSON.stringify(expected)}`);
-    return;
-  }
-  if (actual === null || typeof actual !== 'object') throw new Error(`${path}: ${actual} is not an object`);
-  const keys = Object.keys(expected);
-  if (Object.keys(actual).sort().join() !== [...keys].sort().join()) {
-    throw new Error(`${path}: keys ${Object.keys(actual)} vs ${keys}`);
-  }
-  for (const k of keys) assertDeepClose(actual[k], expected[k], `${path}.${k}`);
+  assert.equal(differing, 0,
+    `${what}: ${differing} of ${expected.length} values differ, the first [${first}] ${actual[first]} vs ${expected[first]}`);
 }
 
 // A legacy binary .vtk as hexcut writes it (big-endian; CELLS n size layout; scalar cell

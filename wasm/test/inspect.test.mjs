@@ -4,7 +4,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { test } from 'node:test';
 
-import { assertDeepClose, HexcutError, loadHexcut, model, modelsDir, runNative } from './helpers.mjs';
+import { HexcutError, loadHexcut, model, modelsDir, runNative } from './helpers.mjs';
 
 const hexcut = await loadHexcut();
 // models.json also describes the bad files (entries 'bad/...' without parts).
@@ -58,7 +58,7 @@ test('inspect of every model, good and bad, equals the native report or error', 
     const native = nativeInspect(file);
     const name = file.split('/').pop();
     if (native.report) {
-      assertDeepClose(hexcut.inspectCutter(model(file), file), native.report, file);
+      assert.deepEqual(hexcut.inspectCutter(model(file), file), native.report, file);
       continue;
     }
     assert.equal(native.status, 1, `${file}: native exit code`);

@@ -5,7 +5,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { test } from 'node:test';
 
-import { assertDeepClose, loadHexcut, runNative, withTempDir } from './helpers.mjs';
+import { assertSameDoubles, loadHexcut, runNative, withTempDir } from './helpers.mjs';
 
 const hexcut = await loadHexcut();
 
@@ -28,7 +28,7 @@ function nativeGrid(dir, box, cells, file) {
 }
 
 // The grid and its file: toVTK with the native quality arrays must give the native bytes
-// exactly (header, points, cells, region, layout); the quality arrays agree to the tolerance.
+// exactly (header, points, cells, region, layout), and its quality arrays are the native ones.
 test('toVTK of the grid equals `hexcut grid -o` byte for byte (.vtk and .vtu)', () => {
   withTempDir((dir) => {
     for (const [box, cells] of [[[-0.5, -0.5, -0.5, 0.5, 0.5, 0.5], [6]], [[0, -1, 2, 3.5, 0.25, 2.7], [7, 3, 2]]]) {
@@ -39,7 +39,7 @@ test('toVTK of the grid equals `hexcut grid -o` byte for byte (.vtk and .vtu)', 
       const fields = {};
       for (const m of hexcut.metrics) {
         fields[m.key] = legacyCellArray(legacy, m.key, nHex);
-        assertDeepClose(Array.from(perHex[m.field]), Array.from(fields[m.key]), `${cells} ${m.key}`);
+        assertSameDoubles(perHex[m.field], fields[m.key], `${cells} ${m.key}`);
       }
       for (const format of ['vtk', 'vtu']) {
         const native = format === 'vtk' ? legacy : nativeGrid(dir, box, cells, 'grid.vtu');
@@ -76,7 +76,7 @@ test('quality and check of a perturbed mesh equal `hexcut quality --json` of its
     assert.equal(r.status, 3, 'the inside-out hex makes the mesh invalid'); // exit code 3
     const native = JSON.parse(r.stdout.toString());
     const { stats } = hexcut.quality(mesh);
-    assertDeepClose(stats, native.quality, 'quality');
+    assert.deepEqual(stats, native.quality, 'quality');
     const check = hexcut.check(mesh);
     assert.deepEqual(check, native.check);
     assert.equal(check.valid, false);
