@@ -40,15 +40,9 @@ test('the start example has the statistics of the native CLI for the same inputs
   const native = nativeCut(join(MODELS_DIR, 'cylinder.glb'), inputs);
   const stats = await pageStats();
   assert.equal(stats.hexes, native.quality.hexes);
-  // The meshes are identical; the shape metric's cube root comes from each build's libm,
-  // whose last bit may differ, so statistics agree to 1e-12 rather than bit for bit.
-  for (const key of ['scaled_jacobian', 'shape']) {
-    for (const q of ['average', 'std_dev', 'min', 'max']) {
-      const a = stats.metrics[key][q], b = native.quality.metrics[key][q];
-      assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${key}.${q}: ${a} vs ${b}`);
-    }
-    assert.equal(stats.metrics[key].outside_acceptable, native.quality.metrics[key].outside_acceptable);
-  }
+  // The wasm core computes the native bits (no libm in the metrics): the whole quality report
+  // is the native one, bit for bit.
+  assert.deepEqual(stats, native.quality);
   // The table shows them.
   const text = await page.getByTestId('stats').textContent();
   assert.ok(text.includes(stats.hexes.toLocaleString('en-US')));
