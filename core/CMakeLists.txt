@@ -35,6 +35,7 @@ add_library(hexcut_core
   fit_mesh.cpp
   grid_field.cpp
   mesh_smooth.cpp
+  node_energy.cpp
   mesh_volume.cpp
   node_constraint.cpp
   portable_math.cpp

@@ -33,6 +33,13 @@ inline constexpr int kHexCornerNeighbors[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6
 
 using HexCorners = std::array<Vec3, 8>;
 
+// The hex's principal axes (sums of its four parallel edges): the Jacobian frame at its centre.
+inline std::array<Vec3, 3> hex_principal_axes(const HexCorners& p) {
+  return {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
+          (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]),
+          (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3])};
+}
+
 struct HexMesh {
   std::vector<double> positions;   // xyz interleaved, 3 per node
   std::vector<int32_t> hex_verts;  // 8 node ids per hex, VTK order

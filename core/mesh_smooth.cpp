@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/mesh_topology.h"
+#include "core/node_energy.h"
 
 namespace hexcut {
 namespace {
@@ -29,14 +30,16 @@ double element_quality(const HexCorners& p) {
     const double sum = la + lb + lc;
     worst_shape_cubed = std::min(worst_shape_cubed, 27 * alpha * alpha / (sum * sum * sum));
   }
-  const Vec3 x1 = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
-  const Vec3 x2 = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
-  const Vec3 x3 = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+  const auto [x1, x2, x3] = hex_principal_axes(p);
   const double length = std::sqrt(x1.squaredNorm() * x2.squaredNorm() * x3.squaredNorm());
   if (!(length > 0)) return -1;
   worst_sj = std::min(worst_sj, x1.dot(x2.cross(x3)) / length);
   return worst_sj <= 0 ? worst_sj : std::min(worst_sj * worst_sj * worst_sj, worst_shape_cubed);
 }
+
+// A change of a node's frame energy (about 1 per frame, 40 frames per node) too small to
+// pursue.
+constexpr double kEnergyChange = 1e-4;
 
 class Smoother {
  public:
@@ -47,7 +50,8 @@ class Smoother {
         surfaces_(surfaces),
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
-        quality_(mesh.num_hexes()) {
+        quality_(mesh.num_hexes()),
+        last_step_(mesh.num_nodes(), 0) {
     for (int32_t h = 0; h < mesh.num_hexes(); ++h) quality_[h] = element_quality(mesh.corners(h));
   }
 
@@ -182,7 +186,11 @@ class Smoother {
     const Vec3 start = mesh_.node(node);
     std::vector<Vec3> directions = free_directions(node, start);
     if (directions.empty()) return false;
-    double step = 0.25 * mean_edge_length(node);
+    // A node searched before starts at twice its last successful step: it is near its
+    // optimum, and the coarse levels would be evaluated in vain.
+    const double max_step = 0.25 * mean_edge_length(node), min_step = max_step / 32;
+    double step = last_step_[node] > 0 ? std::min(max_step, 2.0 * last_step_[node]) : max_step;
+    double last_success = min_step;
     // A smooth stand-in for the worst quality, so the search does not stall where two hexes
     // are equally bad: the sum of 1/(1+q)^8 over the node's hexes (q >= -1).
     auto badness = [n](const double* q) {
@@ -199,7 +207,7 @@ class Smoother {
     const double initial = best, initial_worst = best_worst;
     Vec3 position = start;
     std::vector<double> best_scratch(scratch.begin(), scratch.end());
-    for (int level = 0; level < 6; ++level, step *= 0.5) {
+    for (; step >= min_step; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
         improved = false;
@@ -217,6 +225,7 @@ class Smoother {
               best = b;
               best_worst = worst;
               best_p = p;
+              last_success = step;
               best_scratch = scratch;
               improved = true;
             }
@@ -224,9 +233,81 @@ class Smoother {
         position = best_p;
       }
     }
+    last_step_[node] = static_cast<float>(last_success);
     if (best_worst <= initial_worst && best >= initial) return false;
     move(node, position, best_scratch.data());
     return true;
+  }
+
+  // One Newton step on the frame energy of the node within its free directions (Hessian by
+  // finite differences of the exact gradient; over-relaxed, since node-by-node sweeps converge
+  // slowly), then a backtracking line search. A node whose frames are all valid stays valid;
+  // one with an inverted frame lowers the regularised energy, which untangles it.
+  // Returns how much the energy fell (infinity while untangling; 0 when it stayed).
+  double newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch) {
+    const Vec3 x0 = mesh_.node(node);
+    const std::vector<Vec3> directions = free_directions(node, x0);
+    if (directions.empty()) return 0;
+    const double length = mean_edge_length(node);
+    const NodeEnergy plain = node_energy(mesh_, node_hexes_, node, x0, 0, true);
+    const bool valid = plain.min_det > 0;
+    // The regularisation of Escobar et al.: delta^2 = eps (eps - min det) below eps.
+    const double epsilon = 1e-3 * length * length * length;
+    const double delta =
+        plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
+    const NodeEnergy start =
+        delta > 0 ? node_energy(mesh_, node_hexes_, node, x0, delta, true) : plain;
+    const int m = static_cast<int>(directions.size());
+    double gradient[3], hessian[3][3], step[3];
+    double gradient_norm = 0;
+    for (int i = 0; i < m; ++i) {
+      gradient[i] = directions[i].dot(start.gradient);
+      gradient_norm += gradient[i] * gradient[i];
+    }
+    gradient_norm = std::sqrt(gradient_norm);
+    // Even a step of half an edge could not lower the energy by what counts as a change.
+    if (valid && gradient_norm * 0.5 * length < kEnergyChange) return 0;
+    const double h = 1e-4 * length;
+    Vec3 hessian_columns[3];
+    for (int j = 0; j < m; ++j)
+      hessian_columns[j] =
+          (node_energy(mesh_, node_hexes_, node, x0 + h * directions[j], delta, true).gradient -
+           start.gradient) /
+          h;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        hessian[i][j] =
+            0.5 * (directions[i].dot(hessian_columns[j]) + directions[j].dot(hessian_columns[i]));
+    if (!solve_newton_step(hessian, gradient, m, step)) {
+      // Not convex here: a steepest-descent step of a tenth of an edge.
+      if (!(gradient_norm > 0)) return 0;
+      for (int i = 0; i < m; ++i) step[i] = -0.1 * length * gradient[i] / gradient_norm;
+    }
+    Vec3 s = Vec3::Zero();
+    for (int i = 0; i < m; ++i) s += over_relaxation * step[i] * directions[i];
+    if (s.norm() > 0.5 * length) s *= 0.5 * length / s.norm();
+    for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
+      const Vec3 p = project_to_constraint(x0 + s, constraints_[node], surfaces_, box_);
+      const NodeEnergy e = node_energy(mesh_, node_hexes_, node, p, valid ? 0 : delta, false);
+      if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
+      ensure_scratch(scratch, node);
+      local_quality(node, p, scratch.data());
+      move(node, p, scratch.data());
+      return valid ? plain.value - e.value : INFINITY;
+    }
+    return 0;
+  }
+
+  // One Newton sweep over the active nodes that have a hex below `skip_quality`; a node whose
+  // energy fell marks its neighbourhood for the next sweep.
+  void newton_sweep(const std::vector<int32_t>& nodes, double skip_quality, double over_relaxation,
+                    std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
+    std::vector<double> scratch(64);
+    for (int32_t node : nodes) {
+      if (!active[node] || current_quality(node) >= skip_quality) continue;
+      if (newton_node(node, over_relaxation, scratch) > kEnergyChange)
+        mark_neighbourhood(node, next_active);
+    }
   }
 
   // One pass over the poor nodes marked active; marks the neighbourhoods of the nodes that
@@ -300,6 +381,7 @@ class Smoother {
   Box box_;
   NodeHexes node_hexes_;
   std::vector<double> quality_;
+  std::vector<float> last_step_;  // per node: the compass step of its last improvement
 };
 
 }  // namespace
@@ -311,7 +393,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
   SmoothStats stats;
   const std::vector<int32_t> nodes = smoother.band(options.band_layers);
   stats.band_nodes = static_cast<int64_t>(nodes.size());
-  const int total = options.laplacian_iterations + options.optimize_passes;
+  const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes;
   int done = 0;
   std::vector<uint8_t> active(smoother.num_nodes(), 1), next_active(smoother.num_nodes(), 0);
   for (int i = 0; i < options.laplacian_iterations; ++i, ++done) {
@@ -320,8 +402,19 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
     active.swap(next_active);
     std::fill(next_active.begin(), next_active.end(), 0);
   }
-  // First passes only raise the worst hex of each neighbourhood; the last ones also improve
-  // the other poor hexes, never lowering the worst.
+  // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
+  // the poor hexes everywhere at once.
+  std::fill(active.begin(), active.end(), 1);
+  for (int i = 0; i < options.newton_sweeps; ++i, ++done) {
+    if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
+    smoother.newton_sweep(nodes, cube(options.newton_skip_quality), options.over_relaxation, active,
+                          next_active);
+    active.swap(next_active);
+    std::fill(next_active.begin(), next_active.end(), 0);
+  }
+  // The energy is a sum: the worst hexes are left to the compass search. Its first passes only
+  // raise the worst hex of each neighbourhood; the last ones also improve the other poor
+  // hexes, never lowering the worst.
   for (int pass = 0; pass < options.optimize_passes; ++pass, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
     const bool soft = pass >= options.optimize_passes / 2;

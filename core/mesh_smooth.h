@@ -1,7 +1,8 @@
-// Smoothing of the fitted mesh near the cutting surfaces: a guarded Laplacian, then a
-// pattern search that raises the worst scaled Jacobian around each poor node (which also
-// untangles inverted hexes, whose scaled Jacobian is negative). Nodes keep their constraints:
-// surface nodes slide on their surface, feature-curve nodes on their curve, box nodes on the box.
+// Smoothing of the fitted mesh near the cutting surfaces: a guarded Laplacian; Newton sweeps
+// on a frame energy (inverse mean ratio, regularised so that it untangles inverted hexes, see
+// core/frame_energy.h); then a pattern search that raises the worst scaled Jacobian and shape
+// around each poor node. Nodes keep their constraints: surface nodes slide on their surface,
+// feature-curve nodes on their curve, box nodes on the box.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +17,13 @@ namespace hexcut {
 
 struct SmoothOptions {
   int32_t laplacian_iterations = 20;
-  int32_t optimize_passes = 16;
-  int32_t band_layers = 5;       // hex layers around the surface nodes that may move
-  double laplacian_floor = 0.5;  // a Laplacian move may lower a hex's quality down to this
-  double target_quality = 0.8;   // nodes of hexes below this are optimised
+  int32_t newton_sweeps = 8;
+  int32_t optimize_passes = 6;        // compass search passes
+  int32_t band_layers = 5;            // hex layers around the surface nodes that may move
+  double laplacian_floor = 0.5;       // a Laplacian move may lower a hex's quality down to this
+  double newton_skip_quality = 0.95;  // nodes whose hexes are all this good are not Newton-moved
+  double over_relaxation = 1.5;       // factor on the Newton step
+  double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
 };
 
 struct SmoothStats {

@@ -140,9 +140,7 @@ HexQuality evaluate_hex(const HexCorners& p) {
   }
   degenerate |= !(min_len2 > kCollapsedEdge * kCollapsedEdge * max_len2);
 
-  const Vec3 x1 = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
-  const Vec3 x2 = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
-  const Vec3 x3 = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+  const auto [x1, x2, x3] = hex_principal_axes(p);
   const double n1 = x1.norm(), n2 = x2.norm(), n3 = x3.norm();
   const double alpha8 = x1.dot(x2.cross(x3));
   const double max_axis = std::max({n1, n2, n3});

@@ -16,6 +16,7 @@ add_executable(hexcut_tests
   test_topology.cpp
   test_vtk_io.cpp
   test_quality_fast_paths.cpp
+  test_frame_energy.cpp
   test_portable_math.cpp
   surface_builders.cpp
   test_cut_steps.cpp

@@ -1,0 +1,73 @@
+#include "core/node_energy.h"
+
+#include <cmath>
+
+#include "core/frame_energy.h"
+
+namespace hexcut {
+namespace {
+
+// Sign of each corner in the hex's principal axes x1, x2, x3 (the centre frame).
+constexpr double kAxisSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                    {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+
+}  // namespace
+
+NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node,
+                       const Vec3& x, double delta, bool with_gradient) {
+  NodeEnergy out;
+  // g: how the node enters the frame's columns.
+  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& g) {
+    const FrameEnergy e =
+        with_gradient ? frame_energy(a, b, c, delta, g) : frame_energy(a, b, c, delta);
+    out.value += e.value;
+    out.min_det = std::min(out.min_det, e.det);
+    if (with_gradient) out.gradient += e.gradient;
+  };
+  for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h) {
+    HexCorners p = mesh.corners(*h);
+    const int32_t* hex = mesh.hex(*h);
+    int k = 0;
+    while (hex[k] != node) ++k;
+    p[k] = x;
+    const int* n = kHexCornerNeighbors[k];
+    add(p[n[0]] - x, p[n[1]] - x, p[n[2]] - x, Vec3(-1, -1, -1));
+    for (int e = 0; e < 3; ++e) {
+      const int* nm = kHexCornerNeighbors[n[e]];
+      const Vec3 g(nm[0] == k, nm[1] == k, nm[2] == k);
+      add(p[nm[0]] - p[n[e]], p[nm[1]] - p[n[e]], p[nm[2]] - p[n[e]], g);
+    }
+    const auto [x1, x2, x3] = hex_principal_axes(p);
+    add(x1, x2, x3, Vec3(kAxisSign[k][0], kAxisSign[k][1], kAxisSign[k][2]));
+  }
+  return out;
+}
+
+bool solve_newton_step(const double h[3][3], const double g[3], int m, double s[3]) {
+  double l[3][3] = {};
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j <= i; ++j) {
+      double sum = h[i][j];
+      for (int k = 0; k < j; ++k) sum -= l[i][k] * l[j][k];
+      if (i == j) {
+        if (!(sum > 0)) return false;
+        l[i][i] = std::sqrt(sum);
+      } else {
+        l[i][j] = sum / l[j][j];
+      }
+    }
+  double y[3];
+  for (int i = 0; i < m; ++i) {
+    double sum = -g[i];
+    for (int k = 0; k < i; ++k) sum -= l[i][k] * y[k];
+    y[i] = sum / l[i][i];
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double sum = y[i];
+    for (int k = i + 1; k < m; ++k) sum -= l[k][i] * s[k];
+    s[i] = sum / l[i][i];
+  }
+  return true;
+}
+
+}  // namespace hexcut

@@ -1,0 +1,28 @@
+// The frame energy of a hex mesh around one node, for the Newton smoother: the sum of
+// frame_energy over the frames of the node's hexes that the node enters (its own corner, the
+// corners of its three edge neighbours in the hex, and the hex's centre frame), with the node
+// moved to a trial position.
+#pragma once
+
+#include <cstdint>
+
+#include "core/hex_mesh.h"
+#include "core/mesh_topology.h"
+#include "core/vec.h"
+
+namespace hexcut {
+
+struct NodeEnergy {
+  double value = 0;
+  double min_det = INFINITY;  // smallest unregularised determinant of those frames
+  Vec3 gradient{0, 0, 0};     // of value, with respect to the node's position
+};
+
+NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node,
+                       const Vec3& x, double delta, bool with_gradient);
+
+// Solves H s = -g for a symmetric positive definite H of size m <= 3 (Cholesky); false when H
+// is not positive definite.
+bool solve_newton_step(const double h[3][3], const double g[3], int m, double s[3]);
+
+}  // namespace hexcut

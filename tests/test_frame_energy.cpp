@@ -1,0 +1,90 @@
+// The Newton smoother's objective: the frame energy (inverse mean ratio cubed) and its sum
+// around a node, checked against hand values and finite differences.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/frame_energy.h"
+#include "core/grid.h"
+#include "core/node_energy.h"
+
+using namespace hexcut;
+
+namespace {
+
+// Central difference of the energy along a node entering the columns as g.
+Vec3 numeric_gradient(const Vec3& a, const Vec3& b, const Vec3& c, double delta, const Vec3& g) {
+  Vec3 result;
+  const double h = 1e-6;
+  for (int d = 0; d < 3; ++d) {
+    const Vec3 dx = h * Vec3::Unit(d);
+    auto at = [&](double s) {
+      return frame_energy(a + s * g[0] * dx, b + s * g[1] * dx, c + s * g[2] * dx, delta).value;
+    };
+    result[d] = (at(1) - at(-1)) / (2 * h);
+  }
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("frame energy: 1 for a cube's corner at any size, |J|^6 / (27 det^2) otherwise") {
+  CHECK(frame_energy(Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0, 0, 2), 0).value == Approx(1));
+  // A 1 x 1 x 2 box corner: |J|^2 = 6, det = 2: 216 / 108 = 2.
+  const FrameEnergy e = frame_energy(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 2), 0);
+  CHECK(e.value == Approx(2));
+  CHECK(e.det == Approx(2));
+  // Flat and inverted frames have no finite energy unless regularised.
+  CHECK(std::isinf(frame_energy(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, -1), 0).value));
+  const double regularised = frame_energy(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, -1), 0.1).value;
+  // h(-1) = (-1 + sqrt(1 + 0.04)) / 2 = 0.0099...: 27 / (27 h^2).
+  const double h = 0.5 * (-1 + std::sqrt(1.04));
+  CHECK(regularised == Approx(1 / (h * h)));
+}
+
+TEST_CASE("frame energy: the gradient along a node agrees with finite differences") {
+  const Vec3 a(1, 0.1, 0.2), b(0.3, 1.2, -0.1), c(0.1, 0.2, 0.9);
+  for (double delta : {0.0, 0.3})
+    for (const Vec3& g : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(-1, -1, -1)}) {
+      const Vec3 exact = frame_energy(a, b, c, delta, g).gradient;
+      const Vec3 numeric = numeric_gradient(a, b, c, delta, g);
+      for (int d = 0; d < 3; ++d) CHECK(exact[d] == Approx(numeric[d]).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("node energy: 40 unit frames around an interior node of a cube grid, zero gradient") {
+  const HexMesh mesh = make_grid_mesh(GridSpec{Box{Vec3(0, 0, 0), Vec3(2, 2, 2)}, 2, 2, 2});
+  const NodeHexes node_hexes = build_node_hexes(mesh);
+  const int32_t centre = 13;  // node (1, 1, 1)
+  REQUIRE(mesh.node(centre).isApprox(Vec3(1, 1, 1)));
+  const NodeEnergy e = node_energy(mesh, node_hexes, centre, mesh.node(centre), 0, true);
+  CHECK(e.value == Approx(8 * 5));
+  CHECK(e.gradient.norm() < 1e-12);
+  CHECK(e.min_det == Approx(1));
+  // Moved off centre, the energy rises and its gradient matches finite differences.
+  const Vec3 x(1.2, 0.9, 1.05);
+  const NodeEnergy moved = node_energy(mesh, node_hexes, centre, x, 0, true);
+  CHECK(moved.value > e.value);
+  for (int d = 0; d < 3; ++d) {
+    const double h = 1e-6;
+    const double numeric =
+        (node_energy(mesh, node_hexes, centre, x + h * Vec3::Unit(d), 0, false).value -
+         node_energy(mesh, node_hexes, centre, x - h * Vec3::Unit(d), 0, false).value) /
+        (2 * h);
+    CHECK(moved.gradient[d] == Approx(numeric).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("Newton step: solves H s = -g for positive definite H, refuses an indefinite one") {
+  const double h[3][3] = {{4, 1, 0}, {1, 3, 1}, {0, 1, 2}};
+  const double g[3] = {1, 2, 3};
+  double s[3];
+  REQUIRE(solve_newton_step(h, g, 3, s));
+  for (int i = 0; i < 3; ++i)
+    CHECK(h[i][0] * s[0] + h[i][1] * s[1] + h[i][2] * s[2] == Approx(-g[i]));
+  double s2[3];
+  REQUIRE(solve_newton_step(h, g, 2, s2));  // the leading 2 x 2 block only
+  CHECK(4 * s2[0] + 1 * s2[1] == Approx(-1));
+  CHECK(1 * s2[0] + 3 * s2[1] == Approx(-2));
+  const double indefinite[3][3] = {{1, 2, 0}, {2, 1, 0}, {0, 0, 1}};
+  CHECK_FALSE(solve_newton_step(indefinite, g, 3, s));
+}
