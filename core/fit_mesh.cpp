@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/quality_metrics.h"
+
 namespace hexcut {
 namespace {
 
@@ -15,6 +17,20 @@ struct InterfaceFace {
 
 // Two cutters meeting at less than about 35 degrees between their normals form no crease.
 constexpr double kSharpCosine = 0.81915204428899178968;  // cos(35 degrees)
+
+// A fitted cell is acceptable unless it is degenerate or two of its corners have come closer
+// than this many cell sizes. Inverted cells are left to the smoother, which untangles them
+// (most snaps invert a few), but it cannot pull apart nodes that pile up on one point.
+constexpr double kMinCornerGap = 0.05;
+// Rounds of halving a node's move before it goes back to its grid position.
+constexpr int kRetreatHalvings = 6;
+
+bool cell_acceptable(const HexCorners& corners, double min_gap) {
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b)
+      if ((corners[a] - corners[b]).squaredNorm() < min_gap * min_gap) return false;
+  return !hex_validity(corners).degenerate;
+}
 
 // kHexFaces index of the +axis and -axis faces of a grid cell.
 constexpr int8_t kUpperFace[3] = {3, 4, 1};
@@ -52,6 +68,7 @@ class Fitter {
     std::vector<int32_t> kept_hexes;  // grid cell ids that stay
     for (int32_t c = 0; c < num_cells; ++c)
       if (code_is_kept(code_[c], options_.keep)) kept_hexes.push_back(c);
+    retreat_from_bad_cells(out.mesh);
     out.removed_hexes = num_cells - static_cast<int64_t>(kept_hexes.size());
     HexMesh& mesh = out.mesh;
     HexMesh grid_mesh;
@@ -233,6 +250,54 @@ class Fitter {
     }
   }
 
+  // Snapped nodes can pile up in a kept cell: a surface through or near a grid node pulls the
+  // node's neighbours onto it, a node pinned where a box edge meets a surface can land on the
+  // next node of the edge. So the moves are made again one node at a time from the grid, each
+  // halved while a kept cell around the node would be unacceptable, and dropped after
+  // kRetreatHalvings: every kept cell stays acceptable throughout, as the grid's cells are.
+  void retreat_from_bad_cells(HexMesh& mesh) const {
+    const double min_gap = kMinCornerGap * grid_.spacing().minCoeff();
+    std::vector<int32_t> moved;
+    std::vector<Vec3> target(mesh.num_nodes());
+    for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+      target[n] = mesh.node(n);
+      const Vec3 start = node_position(n);
+      if (target[n] == start) continue;
+      moved.push_back(n);
+      mesh.set_node(n, start);
+    }
+    for (int32_t n : moved) {
+      const Vec3 start = node_position(n);
+      std::vector<int32_t> cells;
+      for (int32_t c : cells_of_node(n))
+        if (code_is_kept(code_[c], options_.keep)) cells.push_back(c);
+      double way = 1;
+      for (int halving = 0; halving <= kRetreatHalvings; ++halving, way /= 2) {
+        mesh.set_node(n, start + way * (target[n] - start));
+        bool acceptable = true;
+        for (int32_t c : cells)
+          acceptable = acceptable && cell_acceptable(mesh.corners(c), min_gap);
+        if (acceptable) break;
+        mesh.set_node(n, start);
+      }
+    }
+  }
+
+  // The grid cells that have `node` as a corner.
+  std::vector<int32_t> cells_of_node(int32_t node) const {
+    const auto [i, j, k] = grid_.node_ijk(node);
+    std::vector<int32_t> cells;
+    for (int32_t dk = -1; dk <= 0; ++dk)
+      for (int32_t dj = -1; dj <= 0; ++dj)
+        for (int32_t di = -1; di <= 0; ++di) {
+          const int32_t ci = i + di, cj = j + dj, ck = k + dk;
+          if (ci < 0 || cj < 0 || ck < 0 || ci >= grid_.nx || cj >= grid_.ny || ck >= grid_.nz)
+            continue;
+          cells.push_back(grid_.cell_id(ci, cj, ck));
+        }
+    return cells;
+  }
+
   // A closed cutter of the same union as one of the node's surfaces that strictly contains p.
   int cutter_containing(const Vec3& p, const NodeConstraint& c) const {
     const double tolerance = 1e-6 * grid_.spacing().minCoeff();
@@ -309,9 +374,9 @@ class Fitter {
       }
       for (size_t i = 0; i < inward.size(); ++i) {
         const int32_t copy = first_copy + static_cast<int32_t>(i);
-        const Vec3 n = inward[i].normalized();
-        const Vec3 p = mesh.node(copy) + thickness * n;
-        mesh.set_node(copy, apply_planes(p, out.constraints[copy].planes, grid_.box));
+        const Vec3 step = thickness * inward[i].normalized();
+        mesh.set_node(
+            copy, step_within_box(mesh.node(copy), step, out.constraints[copy].planes, grid_.box));
       }
       for (int32_t node : touched) copy_of[node] = -1;
       touched.clear();

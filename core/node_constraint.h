@@ -46,10 +46,18 @@ struct NodeConstraint {
 
 // Box faces a grid position lies on.
 uint8_t box_planes_of(const Vec3& p, const Box& box);
-Vec3 apply_planes(Vec3 p, uint8_t planes, const Box& box);
+// p put on the box faces of `planes` and kept in the box: the nearest point of the face (of
+// the edge segment, the corner) of the box that those planes bound.
+Vec3 place_in_box(Vec3 p, uint8_t planes, const Box& box);
+// p moved by `step` less its components across its planes, and stopped halfway to any other
+// box face the step would reach (along a face p already lies on, it slides): a point moved
+// onto the boundary would flatten the hexes it shares with the nodes there.
+Vec3 step_within_box(const Vec3& p, Vec3 step, uint8_t planes, const Box& box);
 
 // Nearest point satisfying the constraint (alternating projections onto its surfaces and
-// planes; they converge to the curve or corner where those meet transversally).
+// planes; they converge to the curve or corner where those meet transversally). Always in the
+// box: where the surfaces meet a box face or edge line only outside the box, the node stops at
+// the nearest point of that face or edge segment (the mesh must not leave the box).
 Vec3 project_to_constraint(const Vec3& p, const NodeConstraint& constraint,
                            const std::vector<SurfaceQuery>& surfaces, const Box& box);
 
