@@ -165,13 +165,21 @@ class Search {
     nodes_[id].box = box;
     nodes_[id].first = first;
     nodes_[id].count = end - first;
-    if (end - first <= kLeafSize) return id;
+    // Ties broken and leaves ordered by triangle index: std::nth_element leaves the order of
+    // equal and of same-side elements to the library, and the pairs found first (reported by
+    // name in messages) must be the same natively and in wasm.
+    if (end - first <= kLeafSize) {
+      std::sort(order_.begin() + first, order_.begin() + end);
+      return id;
+    }
     int axis = 0;
     box.size().maxCoeff(&axis);
     const int32_t mid = first + (end - first) / 2;
-    std::nth_element(
-        order_.begin() + first, order_.begin() + mid, order_.begin() + end,
-        [&](int32_t x, int32_t y) { return centroids_[x][axis] < centroids_[y][axis]; });
+    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + end,
+                     [&](int32_t x, int32_t y) {
+                       return centroids_[x][axis] < centroids_[y][axis] ||
+                              (centroids_[x][axis] == centroids_[y][axis] && x < y);
+                     });
     const int32_t left = build(first, mid);
     const int32_t right = build(mid, end);
     nodes_[id].left = left;

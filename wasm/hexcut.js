@@ -34,7 +34,8 @@ function boxArray(box) {
 // `cells` along the longest side, or [nx, ny, nz].
 function cellsArray(cells) {
   const values = typeof cells === 'number' ? [cells] : Array.from(cells ?? [], Number);
-  if ((values.length !== 1 && values.length !== 3) || !values.every(Number.isInteger)) {
+  // Safe integers only: the bindings convert to int64, and 1e300 is an integer to JS.
+  if ((values.length !== 1 && values.length !== 3) || !values.every(Number.isSafeInteger)) {
     throw new HexcutError('cells: expected a whole number or [nx, ny, nz]');
   }
   return values;
@@ -50,7 +51,7 @@ function cutOptions({ box, margin, cells, keep, buffer, smooth }) {
   }
   if (margin !== undefined) options.margin = Number(margin);
   if (cells !== undefined) {
-    if (!Number.isInteger(cells)) {
+    if (!Number.isSafeInteger(cells)) {
       throw new HexcutError(`cells: expected a whole number of cells along the longest side (got ${cells})`);
     }
     options.cells = cells;

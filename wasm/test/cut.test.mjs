@@ -1,7 +1,7 @@
 // cut() in wasm against `hexcut cut` natively: the native suite's cases (tests/
 // test_cut_models.cpp), option variants, the bad models, progress, cancelling, memory limits.
 import assert from 'node:assert/strict';
-import { readdirSync, readFileSync } from 'node:fs';
+import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { test } from 'node:test';
 
@@ -160,4 +160,48 @@ test('cut errors: options, memory beyond 4 GB', () => {
   // 300^3 cells would need about 7 GB: refused up front, nothing allocated.
   assert.throws(() => hexcut.cut({ cutters: sphere, box: BLOCK, cells: 300 }),
     { name: 'HexcutError', message: /^cells: 300x300x300 would need about \d+ MB, more than the limit of 4294 MB$/ });
+});
+
+// A binary STL of the unit cube's triangles over `points` (its corners, in VTK order).
+const CUBE = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]];
+function cubeStl(points) {
+  const triangles = [[0, 3, 2], [0, 2, 1], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4], [1, 2, 6],
+    [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]];
+  const bytes = new Uint8Array(84 + 50 * triangles.length);
+  const view = new DataView(bytes.buffer);
+  view.setUint32(80, triangles.length, true);
+  triangles.forEach((t, i) => t.forEach((p, k) => points[p].forEach((c, a) => {
+    view.setFloat32(84 + 50 * i + 12 * (k + 1) + 4 * a, c, true);
+  })));
+  return bytes;
+}
+
+test('cut errors: cell counts, cutters that miss the box, a self-intersecting cutter', () => {
+  const sphere = { name: 'sphere.glb', bytes: model('sphere.glb') };
+  // The cell count is checked before the default box, which is measured in cells.
+  assert.throws(() => hexcut.cut({ cutters: [sphere], cells: 0 }),
+    { name: 'HexcutError', message: 'cells: must be at least 1 (got 0)' });
+  assert.throws(() => hexcut.cut({ cutters: [sphere], cells: 1e300 }), { name: 'HexcutError', message: /^cells: / });
+  assert.throws(() => hexcut.cut({ cutters: [sphere], box: [5, 5, 5, 6, 6, 6] }), {
+    name: 'HexcutError',
+    message: "cut: no cutter meets the box (5, 5, 5)..(6, 6, 6), so nothing would be cut; cutter 'sphere' does not intersect the box (it lies entirely outside)",
+  });
+  // The corner (1,1,1) pushed through the bottom face: closed, outward, crossing itself.
+  const dented = { name: 'dented.stl', bytes: cubeStl(CUBE.map((p, i) => (i === 6 ? [0.3, 0.3, -0.5] : p))) };
+  withTempDir((dir) => {
+    const path = join(dir, 'dented.stl');
+    writeFileSync(path, dented.bytes);
+    const native = runNative(['cut', path, '--cells', '8', '-o', join(dir, 'c.vtk')]);
+    assert.equal(native.status, 1);
+    const expected = native.stderr.trim().split('\n').at(-1).replace(/^hexcut cut: /, '');
+    assert.match(expected, /^cutter 'dented' is self-intersecting: its triangles 0 and 3 cross near \(/);
+    assert.throws(() => hexcut.cut({ cutters: [dented], cells: 8 }), { name: 'HexcutError', message: expected });
+  });
+  // Keep all meshes it, with a warning; a cutter beside one that meets the box is a warning.
+  const all = hexcut.cut({ cutters: [dented], cells: 8, keep: 'all' });
+  assert.ok(all.warnings.some((w) => w.startsWith("cutter 'dented' is self-intersecting: its triangles 0 and 3 cross near (")),
+    all.warnings.join('\n'));
+  const far = { name: 'far.stl', bytes: cubeStl(CUBE.map(([x, y, z]) => [x + 5, y, z])) };
+  const r = hexcut.cut({ cutters: [sphere, far], box: BLOCK, cells: 8 });
+  assert.deepEqual(r.warnings, ["cutter 'far' does not intersect the box (it lies entirely outside); it is ignored"]);
 });
