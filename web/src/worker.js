@@ -46,7 +46,22 @@ function reply(result, transfer) {
   return { result, transfer: [...new Set(transfer)] };
 }
 
-self.onmessage = async ({ data: { id, type, args } }) => {
+// Test hook of the browser tests: after a 'dieOnNextRequest' request, the next one throws
+// outside any request's handling, as a crash of the module does, so that the page's recovery
+// from a dead worker can be tested.
+let dieOnNextRequest = false;
+
+self.onmessage = ({ data }) => {
+  if (dieOnNextRequest) throw new Error('the worker was told to die (test hook)');
+  if (data.type === 'dieOnNextRequest') {
+    dieOnNextRequest = true;
+    self.postMessage({ id: data.id, ok: true, result: null });
+    return;
+  }
+  handle(data);
+};
+
+async function handle({ id, type, args }) {
   const progress = (stage, fraction) => self.postMessage({ id, progress: { stage, fraction } });
   try {
     const hexcut = await ready;
@@ -61,4 +76,4 @@ self.onmessage = async ({ data: { id, type, args } }) => {
     const message = e instanceof Error ? e.message : `the hexcut module failed (${String(e)})`;
     self.postMessage({ id, ok: false, error: { name: e?.name ?? 'Error', message, fatal } });
   }
-};
+}
