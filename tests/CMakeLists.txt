@@ -21,6 +21,7 @@ add_executable(hexcut_tests
   surface_builders.cpp
   test_cut_steps.cpp
   test_cut_models.cpp
+  test_cut_real_models.cpp
   test_regressions.cpp
   test_self_intersection.cpp
   test_hostile_input.cpp
@@ -30,10 +31,11 @@ add_executable(hexcut_tests
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main
                       Catch2::Catch2)
-# Tests read the shared models beside the project's root.
+# Tests read the shared models beside the project's root and the real models of examples/.
 target_compile_definitions(hexcut_tests PRIVATE
   HEXCUT_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models"
-  HEXCUT_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/regressions")
+  HEXCUT_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/regressions"
+  HEXCUT_REAL_MODELS_DIR="${CMAKE_SOURCE_DIR}/examples/models/real")
 catch_discover_tests(hexcut_tests)
 
 # The command line and VTK interoperability: they run the native hexcut tool.
