@@ -310,6 +310,27 @@ class Smoother {
     }
   }
 
+  // Moves each band node that the fitting left short of its constraint (its snap halved so
+  // that no cell collapsed) as far onto it as its hexes allow: the whole way, or half, a
+  // quarter or an eighth of it, as long as no hex drops below `floor` or below where it was.
+  void reproject(const std::vector<int32_t>& nodes, double floor) {
+    std::vector<double> scratch(64);
+    for (int32_t node : nodes) {
+      if (!constraints_[node].on_surface()) continue;
+      const Vec3 current = mesh_.node(node);
+      const Vec3 target = project_to_constraint(current, constraints_[node], surfaces_, box_);
+      if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
+      const double before = current_quality(node);
+      ensure_scratch(scratch, node);
+      for (double way = 1; way >= 0.125; way *= 0.5) {
+        const Vec3 p = current + way * (target - current);
+        if (local_quality(node, p, scratch.data()) < std::min(before, floor)) continue;
+        move(node, p, scratch.data());
+        break;
+      }
+    }
+  }
+
   // One pass over the poor nodes marked active; marks the neighbourhoods of the nodes that
   // moved for the next pass (a node whose hexes did not change would search in vain again).
   int64_t optimise(const std::vector<int32_t>& nodes, double target, bool soft,
@@ -412,6 +433,8 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
     active.swap(next_active);
     std::fill(next_active.begin(), next_active.end(), 0);
   }
+  // Untangled, the mesh can take the nodes that the fitting left off their surfaces.
+  smoother.reproject(nodes, cube(options.reprojection_floor));
   // The energy is a sum: the worst hexes are left to the compass search. Its first passes only
   // raise the worst hex of each neighbourhood; the last ones also improve the other poor
   // hexes, never lowering the worst.

@@ -23,6 +23,7 @@ struct SmoothOptions {
   double laplacian_floor = 0.5;       // a Laplacian move may lower a hex's quality down to this
   double newton_skip_quality = 0.95;  // nodes whose hexes are all this good are not Newton-moved
   double over_relaxation = 1.5;       // factor on the Newton step
+  double reprojection_floor = 0.3;    // a node moved onto its surface may lower a hex to this
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
 };
 
