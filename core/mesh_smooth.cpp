@@ -291,7 +291,10 @@ class Smoother {
       const NodeEnergy e = node_energy(mesh_, node_hexes_, node, p, valid ? 0 : delta, false);
       if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
       ensure_scratch(scratch, node);
-      local_quality(node, p, scratch.data());
+      // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
+      // the worst hex must not get worse.
+      if (local_quality(node, p, scratch.data()) < (valid ? -INFINITY : current_quality(node)))
+        continue;
       move(node, p, scratch.data());
       return valid ? plain.value - e.value : INFINITY;
     }
