@@ -31,6 +31,8 @@ struct Case {
   std::string model;
   Keep keep;
   double target_volume;  // of the kept part of the block
+  // The paper's floor is 0.3 (0.42 for the two cylinders); these sit a few hundredths below
+  // what the smoother reaches at 2f1c6e8, so that a change losing quality is noticed.
   double min_scaled_jacobian;
 };
 
@@ -56,13 +58,13 @@ double surface_distance_in_cells(const CutResult& r, const std::vector<TriSurfac
 TEST_CASE("cut models: the paper's cases at 20 cells") {
   const double block_minus_sphere = 1.0 - model_value("sphere", "mesh_volume");
   const Case cases[] = {
-      {"cylinder", Keep::kOutside, model_value("cylinder", "block_minus_cylinder_faceted"), 0.3},
+      {"cylinder", Keep::kOutside, model_value("cylinder", "block_minus_cylinder_faceted"), 0.68},
       {"two_cylinders", Keep::kOutside, model_value("two_cylinders", "block_minus_union_analytic"),
-       0.42},
-      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.3},
-      {"sphere", Keep::kInside, model_value("sphere", "mesh_volume"), 0.3},
-      {"sphere", Keep::kOutside, block_minus_sphere, 0.3},
-      {"wavy_sheet", Keep::kAll, 1.0, 0.3},
+       0.52},
+      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.40},
+      {"sphere", Keep::kInside, model_value("sphere", "mesh_volume"), 0.70},
+      {"sphere", Keep::kOutside, block_minus_sphere, 0.64},
+      {"wavy_sheet", Keep::kAll, 1.0, 0.68},
   };
   for (const Case& c : cases) {
     SECTION(c.model + " keep " + std::to_string(static_cast<int>(c.keep))) {
