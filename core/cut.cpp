@@ -154,6 +154,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     fields.push_back(compute_grid_field(grid, queries[c], band));
   }
   if (cancelled) return Status::error("cancelled");
+  if (Status s = check_cutters_change_cells(pieces, grid, fields, result.warnings); !s) return s;
   clock.end("classify");
 
   if (!report("label", 0)) return Status::error("cancelled");

@@ -95,6 +95,47 @@ Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
   return Status();
 }
 
+Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
+                                  const std::vector<GridField>& fields,
+                                  std::vector<std::string>& warnings) {
+  std::vector<uint8_t> meets(cutters.inputs.size(), 0), changes(cutters.inputs.size(), 0);
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    if (!surface_meets_box(cutters.pieces[p], grid.box)) continue;
+    meets[cutters.source[p]] = 1;
+    if (changes[cutters.source[p]]) continue;
+    // The cell labels' rule: a cell is inside (behind) where the trilinear value at its centre
+    // is negative. A closed piece changes a cell it holds; a sheet, the cells behind it when
+    // some are in front.
+    bool inside = false, outside = false;
+    const std::vector<double>& sdf = fields[p].sdf;
+    for (int32_t k = 0; k < grid.nz && !(inside && outside); ++k)
+      for (int32_t j = 0; j < grid.ny; ++j)
+        for (int32_t i = 0; i < grid.nx; ++i) {
+          double sum = 0;
+          for (int corner = 0; corner < 8; ++corner)
+            sum += sdf[grid.node_id(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2))];
+          (sum < 0 ? inside : outside) = true;
+        }
+    if (inside && (outside || cutters.pieces[p].closed)) changes[cutters.source[p]] = 1;
+  }
+  const std::string why =
+      " changes no cell at this resolution (within the box it is thinner than a cell, " +
+      number(grid.spacing().maxCoeff()) + ", or only touches it); use more cells";
+  std::vector<std::string> unchanged;
+  for (size_t i = 0; i < cutters.inputs.size(); ++i)
+    if (meets[i] && !changes[i])
+      unchanged.push_back("cutter '" + cutters.inputs[i].name + "'" + why);
+  bool any_change = false;
+  for (uint8_t c : changes) any_change = any_change || c;
+  if (!any_change) {
+    std::string message = "cut: no cutter changes any cell, so nothing would be cut";
+    for (const std::string& u : unchanged) message += "; " + u;
+    return Status::error(message);
+  }
+  for (std::string& u : unchanged) warnings.push_back(u + "; it is ignored");
+  return Status();
+}
+
 Status check_self_intersections(const CutterPieces& cutters, Keep keep,
                                 std::vector<std::string>& warnings) {
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/cut.h"
+#include "core/grid.h"
+#include "core/grid_field.h"
 #include "core/status.h"
 #include "core/tri_surface.h"
 #include "core/vec.h"
@@ -29,6 +31,13 @@ Status check_cut_options(const CutOptions& options);
 // An error when no cutter meets the box; else a warning for each cutter that does not.
 Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
                               std::vector<std::string>& warnings);
+
+// After classification, a cutter that meets the box but leaves every cell on one side of it
+// (thinner than a cell, or crossing only a sliver of the box) changes nothing: an error when no
+// cutter changes any cell (the block would come back as if cut), else a warning for each.
+Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
+                                  const std::vector<GridField>& fields,
+                                  std::vector<std::string>& warnings);
 
 // A closed piece that intersects itself is an error when `keep` needs its inside (inside or
 // outside), a warning for keep all; an open piece that does is a warning. Messages name the

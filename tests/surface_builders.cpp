@@ -58,6 +58,19 @@ TriSurface z_sheet(double height, double half, int divisions) {
   return s;
 }
 
+TriSurface axis_box(const Vec3& lo, const Vec3& hi) {
+  TriSurface s;
+  s.name = "axis_box";
+  for (int k = 0; k < 8; ++k)
+    s.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                            k & 4 ? hi.z() : lo.z());
+  // Two triangles per face, counter-clockwise seen from outside.
+  s.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  s.closed = true;
+  return s;
+}
+
 TriSurface merged(const TriSurface& a, const TriSurface& b) {
   TriSurface s = a;
   const int32_t offset = static_cast<int32_t>(a.vertices.size());

@@ -9,6 +9,8 @@ namespace hexcut::test {
 TriSurface icosphere(const Vec3& centre, double radius, int levels);
 // Axis-aligned open square sheet {z = height} over [-half, half]^2 (x, y), normal +z.
 TriSurface z_sheet(double height, double half, int divisions);
+// Axis-aligned box [lo, hi], 12 outward triangles, closed.
+TriSurface axis_box(const Vec3& lo, const Vec3& hi);
 // Both surfaces as one (no welding): what a soup of two parts looks like.
 TriSurface merged(const TriSurface& a, const TriSurface& b);
 

@@ -148,14 +148,49 @@ TEST_CASE("hostile cut: a cutter that misses the box is named; if none meets it,
   CHECK(alone->warnings.empty());
   CHECK(both->mesh.positions == alone->mesh.positions);
   CHECK(both->mesh.hex_verts == alone->mesh.hex_verts);
-  // Touching the box counts as meeting it: a sheet in its top face, a sphere touching a side.
+  // Touching the box counts as meeting it, but changes no cell: a sheet in its top face is
+  // refused as such, a sphere touching a side beside one that cuts is a warning.
   CutOptions all = o;
   all.keep = Keep::kAll;
-  CHECK(cut({z_sheet(0.5, 0.6, 3)}, all).ok());
+  TriSurface top = z_sheet(0.5, 0.6, 3);
+  top.name = "top";
+  check_refused({top}, all,
+                "cut: no cutter changes any cell, so nothing would be cut; cutter 'top' changes "
+                "no cell at this resolution (within the box it is thinner than a cell, 0.125, or "
+                "only touches it); use more cells");
   TriSurface touching = icosphere(Vec3(0.85, 0, 0), 0.35, 1);
+  touching.name = "touching";
   Result<CutResult> touch = cut({touching, inner}, o);
   REQUIRE(touch.ok());
-  CHECK(touch->warnings.empty());
+  CHECK(touch->warnings == std::vector<std::string>{"cutter 'touching' changes no cell at this "
+                                                    "resolution (within the box it is thinner "
+                                                    "than a cell, 0.125, or only touches it); use "
+                                                    "more cells; it is ignored"});
+  CHECK(touch->mesh.positions == alone->mesh.positions);
+}
+
+TEST_CASE("hostile cut: a cutter thinner than a cell is named, not silently lost") {
+  // A 0.6 x 0.6 x 0.008 plate in a block of 0.125 cells: no cell centre lies inside it.
+  TriSurface plate = axis_box(Vec3(-0.3, -0.3, -0.004), Vec3(0.3, 0.3, 0.004));
+  plate.name = "plate";
+  CutOptions o = small();
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  for (Keep keep : {Keep::kOutside, Keep::kInside, Keep::kAll}) {
+    o.keep = keep;
+    check_refused({plate}, o, "cutter 'plate' changes no cell at this resolution");
+  }
+  // Beside a cutter that cuts, the plate is a warning and the cut is the other cutter's.
+  o.keep = Keep::kOutside;
+  Result<CutResult> r = cut({plate, sphere()}, o);
+  REQUIRE(r.ok());
+  CHECK(any_has(r->warnings, "cutter 'plate' changes no cell"));
+  // With cells finer than the plate, it cuts.
+  o.box = Box{Vec3(-0.4, -0.4, -0.02), Vec3(0.4, 0.4, 0.02)};
+  o.cells = 200;  // 0.004 cells
+  Result<CutResult> fine = cut({plate}, o);
+  REQUIRE(fine.ok());
+  CHECK(fine->warnings.empty());
+  CHECK(fine->stats.removed_hexes > 0);
 }
 
 TEST_CASE("hostile cut: a self-intersecting closed cutter is refused for keep inside/outside") {
