@@ -119,8 +119,9 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
     if (inside && (outside || cutters.pieces[p].closed)) changes[cutters.source[p]] = 1;
   }
   const std::string why =
-      " changes no cell at this resolution (within the box it is thinner than a cell, " +
-      number(grid.spacing().maxCoeff()) + ", or only touches it); use more cells";
+      " changes no cell at this resolution (no cell is mostly on its inner side: where it meets "
+      "the box it is too small or thin for cells of " +
+      number(grid.spacing().maxCoeff()) + ", or only touches the box); use more cells";
   std::vector<std::string> unchanged;
   for (size_t i = 0; i < cutters.inputs.size(); ++i)
     if (meets[i] && !changes[i])

@@ -33,8 +33,8 @@ Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
                               std::vector<std::string>& warnings);
 
 // After classification, a cutter that meets the box but leaves every cell on one side of it
-// (thinner than a cell, or crossing only a sliver of the box) changes nothing: an error when no
-// cutter changes any cell (the block would come back as if cut), else a warning for each.
+// (too small or thin for the cells, or only touching the box) changes nothing: an error when
+// no cutter changes any cell (the block would come back as if cut), else a warning for each.
 Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
                                   const std::vector<GridField>& fields,
                                   std::vector<std::string>& warnings);

@@ -156,16 +156,18 @@ TEST_CASE("hostile cut: a cutter that misses the box is named; if none meets it,
   top.name = "top";
   check_refused({top}, all,
                 "cut: no cutter changes any cell, so nothing would be cut; cutter 'top' changes "
-                "no cell at this resolution (within the box it is thinner than a cell, 0.125, or "
-                "only touches it); use more cells");
+                "no cell at this resolution (no cell is mostly on its inner side: where it meets "
+                "the box it is too small or thin for cells of 0.125, or only touches the box); "
+                "use more cells");
   TriSurface touching = icosphere(Vec3(0.85, 0, 0), 0.35, 1);
   touching.name = "touching";
   Result<CutResult> touch = cut({touching, inner}, o);
   REQUIRE(touch.ok());
-  CHECK(touch->warnings == std::vector<std::string>{"cutter 'touching' changes no cell at this "
-                                                    "resolution (within the box it is thinner "
-                                                    "than a cell, 0.125, or only touches it); use "
-                                                    "more cells; it is ignored"});
+  CHECK(touch->warnings ==
+        std::vector<std::string>{"cutter 'touching' changes no cell at this resolution (no cell "
+                                 "is mostly on its inner side: where it meets the box it is too "
+                                 "small or thin for cells of 0.125, or only touches the box); "
+                                 "use more cells; it is ignored"});
   CHECK(touch->mesh.positions == alone->mesh.positions);
 }
 

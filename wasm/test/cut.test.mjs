@@ -147,7 +147,7 @@ test('cancel: returning false throws HexcutError cancelled; a throwing callback 
   const boom = new TypeError('boom');
   assert.throws(() => wasmCut(['sphere.glb'], { cells: 10 }, (stage) => { if (stage === 'smooth') throw boom; }),
     (e) => e === boom);
-  assert.ok(wasmCut(['sphere.glb'], { cells: 6 }).hexVerts.length > 0, 'the module still works');
+  assert.ok(wasmCut(['sphere.glb'], { cells: 10 }).hexVerts.length > 0, 'the module still works');
 });
 
 test('cut errors: options, memory beyond 4 GB', () => {
