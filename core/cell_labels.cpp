@@ -204,8 +204,7 @@ CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& field
   const size_t num_cells = static_cast<size_t>(grid.num_cells());
   labels.code.assign(num_cells, 0);
   std::vector<float> cost(num_cells, INFINITY);
-  const int32_t dy = grid.nx + 1, dz = (grid.nx + 1) * (grid.ny + 1);
-  const int32_t corner_offset[8] = {0, 1, 1 + dy, dy, dz, dz + 1, dz + 1 + dy, dz + dy};
+  const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
   for (size_t f = 0; f < sides.size(); ++f) {
     for (int32_t k = 0; k < grid.nz; ++k)
       for (int32_t j = 0; j < grid.ny; ++j)

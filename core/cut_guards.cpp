@@ -1,5 +1,6 @@
 #include "core/cut_guards.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -108,12 +109,13 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
     // some are in front.
     bool inside = false, outside = false;
     const std::vector<double>& sdf = fields[p].sdf;
+    const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
     for (int32_t k = 0; k < grid.nz && !(inside && outside); ++k)
       for (int32_t j = 0; j < grid.ny; ++j)
         for (int32_t i = 0; i < grid.nx; ++i) {
+          const int32_t n0 = grid.node_id(i, j, k);
           double sum = 0;
-          for (int corner = 0; corner < 8; ++corner)
-            sum += sdf[grid.node_id(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2))];
+          for (int32_t off : corner_offset) sum += sdf[n0 + off];
           (sum < 0 ? inside : outside) = true;
         }
     if (inside && (outside || cutters.pieces[p].closed)) changes[cutters.source[p]] = 1;

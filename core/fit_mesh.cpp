@@ -1,6 +1,7 @@
 #include "core/fit_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/quality_metrics.h"
@@ -48,11 +49,8 @@ class Fitter {
         cutters_(cutters),
         projection_(projection),
         surfaces_(projection.patches()),
-        options_(options) {
-    const int32_t dy = grid.nx + 1, dz = (grid.nx + 1) * (grid.ny + 1);
-    const int32_t offsets[8] = {0, 1, 1 + dy, dy, dz, dz + 1, dz + 1 + dy, dz + dy};
-    std::copy(offsets, offsets + 8, corner_offset_);
-  }
+        options_(options),
+        corner_offset_(grid.cell_corner_offsets()) {}
 
   FittedMesh run() {
     FittedMesh out;
@@ -408,7 +406,7 @@ class Fitter {
   const ProjectionSurfaces& projection_;
   const std::vector<SurfaceQuery>& surfaces_;  // the projection patches
   FitOptions options_;
-  int32_t corner_offset_[8];
+  std::array<int32_t, 8> corner_offset_;
   std::vector<InterfaceFace> faces_;
   std::vector<int32_t> face_surface_;  // per interface face: the (first) patch it lies on
 };

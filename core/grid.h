@@ -26,6 +26,11 @@ struct GridSpec {
     return {node % (nx + 1), (node / (nx + 1)) % (ny + 1), node / ((nx + 1) * (ny + 1))};
   }
   Vec3 node_position(int32_t i, int32_t j, int32_t k) const;
+  // Node-id offsets of a cell's corners (VTK order) from its first one, node_id(i, j, k).
+  std::array<int32_t, 8> cell_corner_offsets() const {
+    const int32_t dy = nx + 1, dz = (nx + 1) * (ny + 1);
+    return {0, 1, 1 + dy, dy, dz, dz + 1, dz + 1 + dy, dz + dy};
+  }
 };
 
 // Largest grid accepted; beyond this the mesh cannot be indexed with int32 node ids.
