@@ -33,6 +33,13 @@ inline constexpr int kHexCornerNeighbors[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6
 
 using HexCorners = std::array<Vec3, 8>;
 
+// Position (0-7) of `node` among a hex's 8 node ids; the node must be one of them.
+inline int local_corner(const int32_t* hex, int32_t node) {
+  int k = 0;
+  while (hex[k] != node) ++k;
+  return k;
+}
+
 // The hex's principal axes (sums of its four parallel edges): the Jacobian frame at its centre.
 inline std::array<Vec3, 3> hex_principal_axes(const HexCorners& p) {
   return {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),

@@ -124,8 +124,7 @@ class Smoother {
     int count = 0;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
-      int local = 0;
-      while (hex[local] != node) ++local;
+      const int local = local_corner(hex, node);
       for (int e = 0; e < 3 && count < 64; ++e) {
         const int32_t m = hex[kHexCornerNeighbors[local][e]];
         if (!constraints_[m].within(constraints_[node])) continue;
@@ -170,8 +169,7 @@ class Smoother {
   // Squared length of the node's first edge: the scale for "has not moved".
   double edge_scale_squared(int32_t node) const {
     const int32_t* hex = mesh_.hex(node_hexes_.hexes[node_hexes_.offsets[node]]);
-    int local = 0;
-    while (hex[local] != node) ++local;
+    const int local = local_corner(hex, node);
     return (mesh_.node(hex[kHexCornerNeighbors[local][0]]) - mesh_.node(node)).squaredNorm();
   }
 
@@ -365,8 +363,7 @@ class Smoother {
     int count = 0;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
-      int local = 0;
-      while (hex[local] != node) ++local;
+      const int local = local_corner(hex, node);
       for (int e = 0; e < 3; ++e) {
         sum += (mesh_.node(hex[kHexCornerNeighbors[local][e]]) - mesh_.node(node)).norm();
         ++count;
@@ -420,11 +417,15 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
   const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes;
   int done = 0;
   std::vector<uint8_t> active(smoother.num_nodes(), 1), next_active(smoother.num_nodes(), 0);
+  // The nodes marked during a sweep are the active ones of the next.
+  auto start_next_sweep = [&] {
+    active.swap(next_active);
+    std::fill(next_active.begin(), next_active.end(), 0);
+  };
   for (int i = 0; i < options.laplacian_iterations; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
     smoother.laplacian_sweep(nodes, cube(options.laplacian_floor), active, next_active);
-    active.swap(next_active);
-    std::fill(next_active.begin(), next_active.end(), 0);
+    start_next_sweep();
   }
   // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
   // the poor hexes everywhere at once.
@@ -433,8 +434,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
     smoother.newton_sweep(nodes, cube(options.newton_skip_quality), options.over_relaxation, active,
                           next_active);
-    active.swap(next_active);
-    std::fill(next_active.begin(), next_active.end(), 0);
+    start_next_sweep();
   }
   // Untangled, the mesh can take the nodes that the fitting left off their surfaces.
   smoother.reproject(nodes, cube(options.reprojection_floor));
@@ -448,8 +448,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
       std::fill(active.begin(), active.end(), 1);
     const int64_t moved =
         smoother.optimise(nodes, cube(options.target_quality), soft, active, next_active);
-    active.swap(next_active);
-    std::fill(next_active.begin(), next_active.end(), 0);
+    start_next_sweep();
     stats.optimised_nodes += moved;
     if (moved == 0 && soft) break;
   }

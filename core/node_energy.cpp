@@ -27,8 +27,7 @@ NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t
   for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h) {
     HexCorners p = mesh.corners(*h);
     const int32_t* hex = mesh.hex(*h);
-    int k = 0;
-    while (hex[k] != node) ++k;
+    const int k = local_corner(hex, node);
     p[k] = x;
     const int* n = kHexCornerNeighbors[k];
     add(p[n[0]] - x, p[n[1]] - x, p[n[2]] - x, Vec3(-1, -1, -1));
