@@ -135,6 +135,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         std::to_string(static_cast<int64_t>(options.memory_limit_bytes / 1e6)) + " MB");
   const CutterPieces pieces{input_cutters, cutters, source};
   if (Status s = check_cutters_meet_box(pieces, grid.box, result.warnings); !s) return s;
+  if (Status s = check_open_cutters_span_box(pieces, grid, !options.box); !s) return s;
   if (Status s = check_self_intersections(pieces, options.keep, result.warnings); !s) return s;
   result.stats.grid_hexes = grid.num_cells();
   result.stats.box = grid.box;

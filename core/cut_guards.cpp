@@ -1,12 +1,16 @@
 #include "core/cut_guards.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "core/grid.h"
 #include "core/self_intersection.h"
 #include "core/surface_query.h"
+#include "core/tri_surface_components.h"
 #include "core/triangle_box.h"
 
 namespace hexcut {
@@ -30,6 +34,24 @@ bool surface_meets_box(const TriSurface& s, const Box& box) {
     if (triangle_meets_box(a, b, c, box)) return true;
   }
   return false;
+}
+
+// The middle of the part of segment ab inside `box`, if any (slab clipping).
+std::optional<Vec3> segment_point_in_box(const Vec3& a, const Vec3& b, const Box& box) {
+  double t0 = 0, t1 = 1;
+  const Vec3 d = b - a;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (d[axis] == 0) {
+      if (!(a[axis] > box.lo[axis] && a[axis] < box.hi[axis])) return std::nullopt;
+      continue;
+    }
+    double enter = (box.lo[axis] - a[axis]) / d[axis], leave = (box.hi[axis] - a[axis]) / d[axis];
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+  }
+  if (!(t0 < t1)) return std::nullopt;
+  return a + (t0 + t1) / 2 * d;
 }
 
 // The index in `whole` of a triangle of its component `piece`: components copy the corners
@@ -93,6 +115,32 @@ Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
     return Status::error(message);
   }
   for (std::string& m : missing) warnings.push_back(m + "; it is ignored");
+  return Status();
+}
+
+Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& grid,
+                                   bool default_box) {
+  const Vec3 depth = 0.1 * grid.spacing();
+  const Box inner{grid.box.lo + depth, grid.box.hi - depth};
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    const TriSurface& piece = cutters.pieces[p];
+    if (piece.closed) continue;
+    for (const auto& [u, v] : boundary_edges(piece)) {
+      const std::optional<Vec3> inside =
+          segment_point_in_box(piece.vertices[u], piece.vertices[v], inner);
+      if (!inside) continue;
+      return Status::error(
+          "cutter '" + cutters.inputs[cutters.source[p]].name +
+          "': an open surface splits the block only if it reaches past the box on every side, "
+          "but its rim runs inside the box near " +
+          point_text(*inside) +
+          " (its sides are "
+          "undefined beyond the rim); " +
+          (default_box ? "the default box holds the whole cutter, so give a --box within its rim"
+                       : "give a box within its rim") +
+          ", extend the surface or close it");
+    }
+  }
   return Status();
 }
 

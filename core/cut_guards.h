@@ -32,6 +32,13 @@ Status check_cut_options(const CutOptions& options);
 Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
                               std::vector<std::string>& warnings);
 
+// An open cutter splits the block only where it reaches past the box: an error naming the
+// cutter and a point where its rim runs inside the box deeper than a tenth of a cell (the
+// sides of a sheet are undefined beyond its rim, so the regions would be made up there).
+// `default_box` adds the advice that the default box holds every cutter whole.
+Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& grid,
+                                   bool default_box);
+
 // After classification, a cutter that meets the box but leaves every cell on one side of it
 // (too small or thin for the cells, or only touching the box) changes nothing: an error when
 // no cutter changes any cell (the block would come back as if cut), else a warning for each.

@@ -54,6 +54,23 @@ int32_t label_across_edges(const TriSurface& surface, Join join, std::vector<int
 
 }  // namespace
 
+std::vector<std::array<int32_t, 2>> boundary_edges(const TriSurface& surface) {
+  std::vector<std::array<int32_t, 2>> edges;
+  edges.reserve(3 * surface.triangles.size());
+  for (const auto& t : surface.triangles)
+    for (int s = 0; s < 3; ++s)
+      edges.push_back({std::min(t[s], t[(s + 1) % 3]), std::max(t[s], t[(s + 1) % 3])});
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::array<int32_t, 2>> boundary;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) boundary.push_back(edges[i]);
+    i = j;
+  }
+  return boundary;
+}
+
 bool is_closed_and_oriented(const TriSurface& surface) {
   // Directed edges sorted; each must appear once and its reverse once.
   std::vector<std::pair<int32_t, int32_t>> edges;

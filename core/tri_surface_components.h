@@ -3,6 +3,7 @@
 // patches between its sharp creases (so that mesh nodes can be put on the creases).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,9 @@ int32_t crease_patches(const TriSurface& surface, double crease_degrees,
 // The triangles of each label as a surface of its own (vertices copied per piece).
 std::vector<TriSurface> split_by_label(const TriSurface& surface, const std::vector<int32_t>& label,
                                        int32_t num_labels);
+
+// The edges used by one triangle only (vertex ids, smaller first): an open surface's rim.
+std::vector<std::array<int32_t, 2>> boundary_edges(const TriSurface& surface);
 
 // Every edge used exactly twice, once in each direction.
 bool is_closed_and_oriented(const TriSurface& surface);

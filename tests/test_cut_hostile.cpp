@@ -195,6 +195,33 @@ TEST_CASE("hostile cut: a cutter thinner than a cell is named, not silently lost
   CHECK(fine->stats.removed_hexes > 0);
 }
 
+TEST_CASE("hostile cut: an open cutter whose rim runs inside the box is refused, named") {
+  CutOptions o = small();
+  o.keep = Keep::kAll;
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  // A sheet ending at x, y = +-0.4 inside the block: beyond its rim it has no sides.
+  TriSurface short_sheet = z_sheet(0.1, 0.4, 4);
+  short_sheet.name = "short";
+  check_refused({short_sheet}, o,
+                "cutter 'short': an open surface splits the block only if it reaches past the box "
+                "on every side, but its rim runs inside the box near (");
+  check_refused({short_sheet}, o, "give a box within its rim, extend the surface or close it");
+  // The default box holds the whole sheet, rim and all: the message says so.
+  CutOptions default_box = small();
+  default_box.keep = Keep::kAll;
+  check_refused({short_sheet}, default_box,
+                "the default box holds the whole cutter, so give a --box within its rim");
+  // Reaching past the box, or ending in its faces (or within a tenth of a cell of them), splits.
+  for (double half : {0.6, 0.5, 0.49}) {
+    INFO(half);
+    TriSurface sheet = z_sheet(0.1, half, 4);
+    Result<CutResult> r = cut({sheet}, o);
+    REQUIRE(r.ok());
+    CHECK(r->check.valid());
+    CHECK(r->mesh.num_hexes() == 8 * 8 * 8 + r->stats.buffer_hexes);
+  }
+}
+
 TEST_CASE("hostile cut: a self-intersecting closed cutter is refused for keep inside/outside") {
   TriSurface dented = sphere();
   dented.vertices[0] = -1.6 * dented.vertices[0];
