@@ -33,6 +33,7 @@ add_library(hexcut_core
   cut_report.cpp
   cell_labels.cpp
   fit_mesh.cpp
+  union_boundary.cpp
   grid_field.cpp
   mesh_smooth.cpp
   node_energy.cpp

@@ -15,6 +15,7 @@
 #include "core/projection_surfaces.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
@@ -186,7 +187,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = options.smooth_iterations;
-    const SmoothStats s = smooth_mesh(fitted.mesh, fitted.constraints, projection.patches(),
+    const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
+    const SmoothStats s = smooth_mesh(fitted.mesh, fitted.constraints, projection.patches(), unions,
                                       grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/quality_metrics.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
@@ -50,7 +51,8 @@ class Fitter {
         projection_(projection),
         surfaces_(projection.patches()),
         options_(options),
-        corner_offset_(grid.cell_corner_offsets()) {}
+        corner_offset_(grid.cell_corner_offsets()),
+        union_(sides, cutters, projection, 1e-6 * grid.spacing().minCoeff()) {}
 
   FittedMesh run() {
     FittedMesh out;
@@ -59,8 +61,8 @@ class Fitter {
     for (int32_t n = 0; n < out.mesh.num_nodes(); ++n)
       out.constraints[n].planes = box_planes_of(out.mesh.node(n), grid_.box);
     find_interfaces(out.constraints);
-    std::vector<uint8_t> demoted = release_folded_quads(out.constraints);
-    snap_nodes(out, demoted);
+    release_folded_quads(out.constraints);
+    snap_nodes(out);
     spread_curve_nodes(out);
     const int32_t num_cells = static_cast<int32_t>(grid_.num_cells());
     std::vector<int32_t> kept_hexes;  // grid cell ids that stay
@@ -113,9 +115,7 @@ class Fitter {
     return patch_near(best, centre);
   }
 
-  int patch_near(int32_t cutter, const Vec3& p) const {
-    return projection_.patch_of(cutter, cutters_[cutter].closest(p).triangle);
-  }
+  int patch_near(int32_t cutter, const Vec3& p) const { return union_.patch_near(cutter, p); }
 
   Vec3 node_position(int32_t node) const {
     const auto [i, j, k] = grid_.node_ijk(node);
@@ -156,8 +156,7 @@ class Fitter {
   // Where a feature curve turns a corner of the grid's staircase, three nodes of one quad
   // (or all four) are curve nodes: projected onto the curve the quad would fold flat. The
   // corner node is released from the curve onto the quad's own surface.
-  std::vector<uint8_t> release_folded_quads(std::vector<NodeConstraint>& constraints) const {
-    std::vector<uint8_t> released(constraints.size(), 0);
+  void release_folded_quads(std::vector<NodeConstraint>& constraints) const {
     for (const InterfaceFace& face : faces_) {
       int32_t quad[4];
       for (int v = 0; v < 4; ++v) quad[v] = cell_node(face.cell[0], kHexFaces[face.local[0]][v]);
@@ -168,14 +167,12 @@ class Fitter {
         const int32_t keep = face_surface_[&face - faces_.data()];
         c.num_surfaces = 1;
         c.surfaces = {{keep, -1, -1}};
-        released[quad[v]] = 1;
         break;
       }
     }
-    return released;
   }
 
-  void snap_nodes(FittedMesh& out, const std::vector<uint8_t>& released) {
+  void snap_nodes(FittedMesh& out) {
     for (int32_t n = 0; n < out.mesh.num_nodes(); ++n) {
       NodeConstraint& c = out.constraints[n];
       if (!c.on_surface()) continue;
@@ -185,24 +182,8 @@ class Fitter {
         c.surfaces[0] = patch_near(projection_.cutter_of(c.surfaces[0]), out.mesh.node(n));
       Vec3 p = project_to_constraint(out.mesh.node(n), c, surfaces_, grid_.box);
       // On a union of cutters, a point of one cutter inside another is not on the union's
-      // boundary: such a node belongs on the curve where the two cutters meet.
-      // Move it onto the other cutter if that point is on the boundary; else onto the curve.
-      if (!released[n] && c.num_surfaces == 1) {
-        const int other_cutter = cutter_containing(p, c);
-        if (other_cutter >= 0) {
-          const int other = patch_near(other_cutter, p);
-          NodeConstraint switched = c;
-          switched.surfaces[0] = other;
-          const Vec3 q = project_to_constraint(p, switched, surfaces_, grid_.box);
-          if (cutter_containing(q, switched) < 0) {
-            c = switched;
-            p = q;
-          } else if (c.constrained_dimensions() < 3) {
-            c.add_surface(other);
-            p = project_to_constraint(p, c, surfaces_, grid_.box);
-          }
-        }
-      }
+      // boundary (a node released from a folded quad's curve can be such a point, too).
+      union_.move_onto_boundary(c, p, grid_.box);
       // Where two cutters meet at a shallow angle there is no sharp feature to keep (it
       // vanishes where they touch tangentially): the node just lies on the first one.
       if (c.num_surfaces == 2 && surfaces_[c.surfaces[0]].closest(p).normal.dot(
@@ -296,26 +277,6 @@ class Fitter {
     return cells;
   }
 
-  // A closed cutter of the same union as one of the node's surfaces that strictly contains p.
-  int cutter_containing(const Vec3& p, const NodeConstraint& c) const {
-    const double tolerance = 1e-6 * grid_.spacing().minCoeff();
-    for (const SideField& side : sides_) {
-      if (side.cutters.size() < 2) continue;
-      auto node_is_on = [&](int32_t cutter) {
-        for (int i = 0; i < c.num_surfaces; ++i)
-          if (projection_.cutter_of(c.surfaces[i]) == cutter) return true;
-        return false;
-      };
-      bool holds_node_surface = false;
-      for (int32_t cutter : side.cutters) holds_node_surface |= node_is_on(cutter);
-      if (!holds_node_surface) continue;
-      for (int32_t cutter : side.cutters)
-        if (!node_is_on(cutter) && cutters_[cutter].closest(p).signed_distance(p) < -tolerance)
-          return cutter;
-    }
-    return -1;
-  }
-
   // For each kept region: a copy of every node on the region's interface faces, used by the
   // region's hexes; the original nodes stay on the surface, and each interface face gets a new
   // hex between its original nodes and their copies.
@@ -407,6 +368,7 @@ class Fitter {
   const std::vector<SurfaceQuery>& surfaces_;  // the projection patches
   FitOptions options_;
   std::array<int32_t, 8> corner_offset_;
+  UnionBoundary union_;
   std::vector<InterfaceFace> faces_;
   std::vector<int32_t> face_surface_;  // per interface face: the (first) patch it lies on
 };

@@ -5,6 +5,7 @@
 
 #include "core/mesh_topology.h"
 #include "core/node_energy.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
@@ -43,7 +44,7 @@ constexpr double kEnergyChange = 1e-4;
 
 class Smoother {
  public:
-  Smoother(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
+  Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
            const std::vector<SurfaceQuery>& surfaces, const Box& box)
       : mesh_(mesh),
         constraints_(constraints),
@@ -332,6 +333,22 @@ class Smoother {
     }
   }
 
+  // Nodes that slid across the curve where two cutters of a union meet (onto the part of
+  // their surface inside the other cutter) go onto the union's boundary, where their hexes
+  // stay valid; the sweeps that follow even out the hexes around them.
+  void move_onto_union_boundary(const std::vector<int32_t>& nodes, const UnionBoundary& unions) {
+    std::vector<double> scratch(64);
+    for (int32_t node : nodes) {
+      NodeConstraint c = constraints_[node];
+      Vec3 p = mesh_.node(node);
+      if (!unions.move_onto_boundary(c, p, box_)) continue;
+      ensure_scratch(scratch, node);
+      if (!(local_quality(node, p, scratch.data()) > 0)) continue;
+      constraints_[node] = c;
+      move(node, p, scratch.data());
+    }
+  }
+
   // One pass over the poor nodes marked active; marks the neighbourhoods of the nodes that
   // moved for the next pass (a node whose hexes did not change would search in vain again).
   int64_t optimise(const std::vector<int32_t>& nodes, double target, bool soft,
@@ -397,7 +414,7 @@ class Smoother {
   }
 
   HexMesh& mesh_;
-  const std::vector<NodeConstraint>& constraints_;
+  std::vector<NodeConstraint>& constraints_;
   const std::vector<SurfaceQuery>& surfaces_;
   Box box_;
   NodeHexes node_hexes_;
@@ -407,9 +424,9 @@ class Smoother {
 
 }  // namespace
 
-SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const Box& box,
-                        const SmoothOptions& options, const ProgressFn& progress) {
+SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
   Smoother smoother(mesh, constraints, surfaces, box);
   SmoothStats stats;
   const std::vector<int32_t> nodes = smoother.band(options.band_layers);
@@ -428,7 +445,9 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
     start_next_sweep();
   }
   // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
-  // the poor hexes everywhere at once.
+  // the poor hexes everywhere at once, also around the nodes put back on the union's boundary
+  // (before and after them).
+  smoother.move_onto_union_boundary(nodes, unions);
   std::fill(active.begin(), active.end(), 1);
   for (int i = 0; i < options.newton_sweeps; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
@@ -438,6 +457,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
   }
   // Untangled, the mesh can take the nodes that the fitting left off their surfaces.
   smoother.reproject(nodes, cube(options.reprojection_floor));
+  smoother.move_onto_union_boundary(nodes, unions);
   // The energy is a sum: the worst hexes are left to the compass search. Its first passes only
   // raise the worst hex of each neighbourhood; the last ones also improve the other poor
   // hexes, never lowering the worst.

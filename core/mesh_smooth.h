@@ -2,7 +2,8 @@
 // on a frame energy (inverse mean ratio, regularised so that it untangles inverted hexes, see
 // core/frame_energy.h); then a pattern search that raises the worst scaled Jacobian and shape
 // around each poor node. Nodes keep their constraints: surface nodes slide on their surface,
-// feature-curve nodes on their curve, box nodes on the box.
+// feature-curve nodes on their curve, box nodes on the box (a node on a union of cutters
+// changes surface where it slid inside the other cutter).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "core/hex_mesh.h"
 #include "core/node_constraint.h"
 #include "core/surface_query.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 
@@ -32,8 +34,10 @@ struct SmoothStats {
   int64_t optimised_nodes = 0;
 };
 
-SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const Box& box,
-                        const SmoothOptions& options, const ProgressFn& progress);
+// `constraints` change where a node that slid inside another cutter of its union is put on
+// the union's boundary (`unions`).
+SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const Box& box, const SmoothOptions& options, const ProgressFn& progress);
 
 }  // namespace hexcut
