@@ -155,7 +155,8 @@ class Fitter {
 
   // Where a feature curve turns a corner of the grid's staircase, three nodes of one quad
   // (or all four) are curve nodes: projected onto the curve the quad would fold flat. The
-  // corner node is released from the curve onto the quad's own surface.
+  // corner node is released from the curve onto the quad's own surface; of four, two
+  // opposite ones are, leaving the curve along the quad's diagonal.
   void release_folded_quads(std::vector<NodeConstraint>& constraints) const {
     for (const InterfaceFace& face : faces_) {
       int32_t quad[4];
@@ -167,7 +168,6 @@ class Fitter {
         const int32_t keep = face_surface_[&face - faces_.data()];
         c.num_surfaces = 1;
         c.surfaces = {{keep, -1, -1}};
-        break;
       }
     }
   }

@@ -114,6 +114,20 @@ TEST_CASE("cut models: overlapping cutters subtract their union, not their sum")
   }
 }
 
+TEST_CASE("cut models: two cylinders at 19 cells, their axes between grid planes") {
+  // There whole quads fell onto the curve where the cylinders meet (min scaled Jacobian 0.02):
+  // a quad with four curve nodes keeps only a diagonal pair on the curve.
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 19;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  CHECK(result->check.valid());
+  CHECK(result->quality[Metric::kScaledJacobian].min >= 0.45);
+}
+
 TEST_CASE("cut models: cylinder rims as feature curves") {
   auto set = load_cutters(kModels + "/cylinder.glb");
   REQUIRE(set.ok());
