@@ -38,6 +38,13 @@ double element_quality(const HexCorners& p) {
   return worst_sj <= 0 ? worst_sj : std::min(worst_sj * worst_sj * worst_sj, worst_shape_cubed);
 }
 
+// A smooth stand-in for the worst quality of a few hexes, so that a search does not stall
+// where two hexes are equally bad: the sum over the hexes of 1/(1+q)^8 (q >= -1).
+double hex_badness(double q) {
+  const double t = 1.0 / (1.0 + q), t2 = t * t, t4 = t2 * t2;
+  return t4 * t4;
+}
+
 // A change of a node's frame energy (about 1 per frame, 40 frames per node) too small to
 // pursue.
 constexpr double kEnergyChange = 1e-4;
@@ -190,14 +197,9 @@ class Smoother {
     const double max_step = 0.25 * mean_edge_length(node), min_step = max_step / 32;
     double step = last_step_[node] > 0 ? std::min(max_step, 2.0 * last_step_[node]) : max_step;
     double last_success = min_step;
-    // A smooth stand-in for the worst quality, so the search does not stall where two hexes
-    // are equally bad: the sum of 1/(1+q)^8 over the node's hexes (q >= -1).
     auto badness = [n](const double* q) {
       double sum = 0;
-      for (int i = 0; i < n; ++i) {
-        const double t = 1.0 / (1.0 + q[i]), t2 = t * t, t4 = t2 * t2;
-        sum += t4 * t4;
-      }
+      for (int i = 0; i < n; ++i) sum += hex_badness(q[i]);
       return sum;
     };
     double best_worst = current_quality(node);
@@ -236,6 +238,94 @@ class Smoother {
     if (best_worst <= initial_worst && best >= initial) return false;
     move(node, position, best_scratch.data());
     return true;
+  }
+
+  // Pattern search on joint moves of the two nodes of an edge: translated together or pulled
+  // apart along each axis. The node-by-node search stalls where moving either node alone
+  // lowers a hex that moving both would not. Raises the worst hex around the two nodes first,
+  // then the badness of the others without lowering the worst; returns whether they moved.
+  bool optimise_edge(int32_t a, int32_t b, std::vector<int32_t>& hexes) {
+    hexes.clear();
+    for (int32_t n : {a, b})
+      for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
+        if (std::find(hexes.begin(), hexes.end(), node_hexes_.hexes[i]) == hexes.end())
+          hexes.push_back(node_hexes_.hexes[i]);
+    // Worst quality and badness of `hexes` with a at pa and b at pb; stops early, returning
+    // a value below `give_up`, once a hex is worse than it (such a move is rejected anyway).
+    auto evaluate = [&](const Vec3& pa, const Vec3& pb, double give_up, double& badness) {
+      double worst = INFINITY;
+      badness = 0;
+      for (size_t i = 0; i < hexes.size(); ++i) {
+        HexCorners corners = mesh_.corners(hexes[i]);
+        const int32_t* hex = mesh_.hex(hexes[i]);
+        for (int k = 0; k < 8; ++k) {
+          if (hex[k] == a) corners[k] = pa;
+          if (hex[k] == b) corners[k] = pb;
+        }
+        const double q = element_quality(corners);
+        worst = std::min(worst, q);
+        if (worst < give_up) break;
+        badness += hex_badness(q);
+      }
+      return worst;
+    };
+    const Vec3 a0 = mesh_.node(a), b0 = mesh_.node(b);
+    Vec3 pa = a0, pb = b0;
+    double best_badness;
+    double best_worst = evaluate(pa, pb, -INFINITY, best_badness);
+    const double length = (b0 - a0).norm();
+    bool moved = false;
+    for (double step = 0.2 * length; step >= 0.01 * length; step *= 0.5) {
+      bool improved = true;
+      for (int tries = 0; improved && tries < 4; ++tries) {
+        improved = false;
+        for (int axis = 0; axis < 3; ++axis)
+          for (double sign : {1.0, -1.0})
+            for (double b_sign : {1.0, -1.0}) {
+              const Vec3 d = sign * step * Vec3::Unit(axis);
+              const Vec3 qa = project_to_constraint(pa + d, constraints_[a], surfaces_, box_);
+              const Vec3 qb =
+                  project_to_constraint(pb + b_sign * d, constraints_[b], surfaces_, box_);
+              double badness;
+              const double worst = evaluate(qa, qb, best_worst, badness);
+              if (!(worst > best_worst + 1e-12 ||
+                    (worst >= best_worst && badness < best_badness * (1 - 1e-3))))
+                continue;
+              best_worst = worst;
+              best_badness = badness;
+              pa = qa;
+              pb = qb;
+              improved = moved = true;
+            }
+      }
+    }
+    if (!moved) return false;
+    mesh_.set_node(a, pa);
+    mesh_.set_node(b, pb);
+    for (int32_t h : hexes) quality_[h] = element_quality(mesh_.corners(h));
+    return true;
+  }
+
+  // One pass of edge searches over the edges of the hexes below `target` whose nodes both
+  // may move; returns how many edges moved.
+  int64_t optimise_edges(const std::vector<int32_t>& nodes, double target) {
+    std::vector<uint8_t> movable(mesh_.num_nodes(), 0);
+    for (int32_t n : nodes) movable[n] = 1;
+    std::vector<std::pair<int32_t, int32_t>> edges;
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h) {
+      if (quality_[h] >= target) continue;
+      const int32_t* hex = mesh_.hex(h);
+      for (const auto& e : kHexEdges) {
+        const int32_t a = hex[e[0]], b = hex[e[1]];
+        if (movable[a] && movable[b]) edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<int32_t> hexes;
+    int64_t count = 0;
+    for (const auto& [a, b] : edges) count += optimise_edge(a, b, hexes);
+    return count;
   }
 
   // One Newton step on the frame energy of the node within its free directions (Hessian by
@@ -431,7 +521,8 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   SmoothStats stats;
   const std::vector<int32_t> nodes = smoother.band(options.band_layers);
   stats.band_nodes = static_cast<int64_t>(nodes.size());
-  const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes;
+  const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes +
+                    options.edge_passes;
   int done = 0;
   std::vector<uint8_t> active(smoother.num_nodes(), 1), next_active(smoother.num_nodes(), 0);
   // The nodes marked during a sweep are the active ones of the next.
@@ -471,6 +562,11 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
     start_next_sweep();
     stats.optimised_nodes += moved;
     if (moved == 0 && soft) break;
+  }
+  // Where the worst hexes are still poor, the nodes of their edges move in pairs.
+  for (int pass = 0; pass < options.edge_passes; ++pass, ++done) {
+    if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
+    if (smoother.optimise_edges(nodes, cube(options.edge_target_quality)) == 0) break;
   }
   return stats;
 }

@@ -1,9 +1,10 @@
 // Smoothing of the fitted mesh near the cutting surfaces: a guarded Laplacian; Newton sweeps
 // on a frame energy (inverse mean ratio, regularised so that it untangles inverted hexes, see
 // core/frame_energy.h); then a pattern search that raises the worst scaled Jacobian and shape
-// around each poor node. Nodes keep their constraints: surface nodes slide on their surface,
-// feature-curve nodes on their curve, box nodes on the box (a node on a union of cutters
-// changes surface where it slid inside the other cutter).
+// around each poor node, and one on the two nodes of each edge of the poorest hexes. Nodes keep
+// their constraints: surface nodes slide on their surface, feature-curve nodes on their curve, box
+// nodes on the box (a node on a union of cutters changes surface where it slid inside the other
+// cutter).
 #pragma once
 
 #include <cstdint>
@@ -27,6 +28,8 @@ struct SmoothOptions {
   double over_relaxation = 1.5;       // factor on the Newton step
   double reprojection_floor = 0.3;    // a node moved onto its surface may lower a hex to this
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
+  int32_t edge_passes = 3;            // passes of joint moves of the two nodes of an edge
+  double edge_target_quality = 0.65;  // ... of the edges of hexes below this
 };
 
 struct SmoothStats {
