@@ -47,7 +47,6 @@ class Fitter {
         code_(labels.code),
         fields_(fields),
         sides_(sides),
-        cutters_(cutters),
         projection_(projection),
         surfaces_(projection.patches()),
         options_(options),
@@ -363,7 +362,6 @@ class Fitter {
   const std::vector<uint8_t>& code_;
   const std::vector<GridField>& fields_;
   const std::vector<SideField>& sides_;
-  const std::vector<SurfaceQuery>& cutters_;
   const ProjectionSurfaces& projection_;
   const std::vector<SurfaceQuery>& surfaces_;  // the projection patches
   FitOptions options_;
