@@ -1,8 +1,7 @@
 // Replays tests/data/regressions: inputs that once crashed or misled a reader or the pipeline.
 // A file named "<target>-<ok|err>-<what>.<ext>" goes through that fuzz target's body, which
 // must find its outcome sound, and must load (ok) or be refused (err) as its name says.
-// regressions/open (absent while there are none) holds inputs of bugs not fixed yet: replayed,
-// reported, not fatal.
+// regressions/open holds inputs of bugs not fixed yet: replayed, reported, not fatal.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -45,6 +44,5 @@ TEST_CASE("regressions: every kept input is handled soundly") {
 }
 
 TEST_CASE("regressions: open bugs (fail until fixed)", "[!mayfail]") {
-  const std::string open = std::string(HEXCUT_REGRESSIONS_DIR) + "/open";
-  if (std::filesystem::exists(open)) CHECK(replay(open) > 0);
+  CHECK(replay(std::string(HEXCUT_REGRESSIONS_DIR) + "/open") > 0);
 }
