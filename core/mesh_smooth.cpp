@@ -5,37 +5,12 @@
 
 #include "core/mesh_topology.h"
 #include "core/node_energy.h"
+#include "core/smooth_quality.h"
 
 namespace hexcut {
 namespace {
 
-// What the smoother raises: the lower of the scaled Jacobian and the shape of a hex (the
-// scaled Jacobian alone lets hexes flatten into slabs with right angles), cubed where it is
-// positive: shape^3 needs no cube root, whose last bit differs between libms, and cubing keeps
-// the order. Negative when some frame is inverted, so raising it also untangles.
 double cube(double x) { return x * x * x; }
-
-double element_quality(const HexCorners& p) {
-  double worst_sj = INFINITY;
-  double worst_shape_cubed = INFINITY;  // shape^3 = 27 alpha^2 / (|a|^2+|b|^2+|c|^2)^3
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 a = p[kHexCornerNeighbors[k][0]] - p[k];
-    const Vec3 b = p[kHexCornerNeighbors[k][1]] - p[k];
-    const Vec3 c = p[kHexCornerNeighbors[k][2]] - p[k];
-    const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
-    const double alpha = a.dot(b.cross(c));
-    const double length = std::sqrt(la * lb * lc);
-    if (!(length > 0)) return -1;  // degenerate: a zero-length edge
-    worst_sj = std::min(worst_sj, alpha / length);
-    const double sum = la + lb + lc;
-    worst_shape_cubed = std::min(worst_shape_cubed, 27 * alpha * alpha / (sum * sum * sum));
-  }
-  const auto [x1, x2, x3] = hex_principal_axes(p);
-  const double length = std::sqrt(x1.squaredNorm() * x2.squaredNorm() * x3.squaredNorm());
-  if (!(length > 0)) return -1;
-  worst_sj = std::min(worst_sj, x1.dot(x2.cross(x3)) / length);
-  return worst_sj <= 0 ? worst_sj : std::min(worst_sj * worst_sj * worst_sj, worst_shape_cubed);
-}
 
 // A change of a node's frame energy (about 1 per frame, 40 frames per node) too small to
 // pursue.
@@ -44,59 +19,64 @@ constexpr double kEnergyChange = 1e-4;
 class Smoother {
  public:
   Smoother(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
-           const std::vector<SurfaceQuery>& surfaces, const Box& box)
+           const std::vector<SurfaceQuery>& surfaces, const Box& box, int32_t band_layers)
       : mesh_(mesh),
         constraints_(constraints),
         surfaces_(surfaces),
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
-        quality_(mesh.num_hexes()),
+        nodes_(band(band_layers)),
+        slot_(mesh.num_hexes(), -1),
         last_step_(mesh.num_nodes(), 0) {
-    for (int32_t h = 0; h < mesh.num_hexes(); ++h) quality_[h] = element_quality(mesh.corners(h));
-  }
-
-  // Movable nodes within `layers` hex layers of the surface nodes.
-  std::vector<int32_t> band(int32_t layers) const {
-    std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
-      if (constraints_[n].on_surface()) {
-        depth[n] = 0;
-        frontier.push_back(n);
+    // Only the hexes around the band nodes are ever evaluated.
+    for (int32_t node : nodes_)
+      for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h) {
+        if (slot_[*h] >= 0) continue;
+        slot_[*h] = static_cast<int32_t>(frames_.size());
+        const HexCorners p = mesh.corners(*h);
+        HexFrames f;
+        double worst = centre_quality(p);
+        for (int k = 0; k < 8; ++k) {
+          f.corner[k] = corner_quality(p, k);
+          worst = std::min(worst, f.corner[k]);
+        }
+        f.quality = hex_quality_of(worst);
+        frames_.push_back(f);
       }
-    for (int32_t layer = 1; layer <= layers; ++layer) {
-      std::vector<int32_t> next;
-      for (int32_t n : frontier)
-        for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
-          for (int k = 0; k < 8; ++k) {
-            const int32_t m = mesh_.hex(node_hexes_.hexes[i])[k];
-            if (depth[m] >= 0) continue;
-            depth[m] = layer;
-            next.push_back(m);
-          }
-      frontier.swap(next);
-    }
-    std::vector<int32_t> nodes;
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
-      if (depth[n] >= 0 && !constraints_[n].is_fixed()) nodes.push_back(n);
-    return nodes;
   }
 
-  // Worst quality of the hexes around `node` if it stood at `p` (cached quality at its
-  // current position when `p` is its position).
-  // Stops early, returning a value below `give_up`, once a hex is worse than it (the caller
+  // The movable nodes.
+  const std::vector<int32_t>& nodes() const { return nodes_; }
+
+  // Worst quality of the hexes around `node` if it stood at `p`; keeps in `scratch`, per hex
+  // of the node, kScratch values for move(): the hex's quality, then the values of the frames
+  // at the node's corner and at its three edge neighbours (the other four keep theirs).
+  // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
   // rejects such a position anyway).
   double local_quality(int32_t node, const Vec3& p, double* scratch,
                        double give_up = -INFINITY) const {
     double worst = INFINITY;
-    int slot = 0;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i, ++slot) {
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       const int32_t h = node_hexes_.hexes[i];
+      const int32_t* hex = mesh_.hex(h);
+      const int k = local_corner(hex, node);
       HexCorners corners = mesh_.corners(h);
-      for (int k = 0; k < 8; ++k)
-        if (mesh_.hex(h)[k] == node) corners[k] = p;
-      const double q = element_quality(corners);
-      if (scratch) scratch[slot] = q;
-      worst = std::min(worst, q);
+      corners[k] = p;
+      const HexFrames& kept = frames_[slot_[h]];
+      double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      const int changed = frames_with_corner(k);
+      double hex_worst = INFINITY;
+      for (int j = 0; j < 8; ++j)
+        if (!(changed & (1 << j))) hex_worst = std::min(hex_worst, kept.corner[j]);
+      out[1] = corner_quality(corners, k);
+      hex_worst = std::min(hex_worst, out[1]);
+      for (int e = 0; e < 3; ++e) {
+        out[2 + e] = corner_quality(corners, kHexCornerNeighbors[k][e]);
+        hex_worst = std::min(hex_worst, out[2 + e]);
+      }
+      hex_worst = std::min(hex_worst, centre_quality(corners));
+      out[0] = hex_quality_of(hex_worst);
+      worst = std::min(worst, out[0]);
       if (worst < give_up) break;
     }
     return worst;
@@ -105,15 +85,22 @@ class Smoother {
   double current_quality(int32_t node) const {
     double worst = INFINITY;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i)
-      worst = std::min(worst, quality_[node_hexes_.hexes[i]]);
+      worst = std::min(worst, frames_[slot_[node_hexes_.hexes[i]]].quality);
     return worst;
   }
 
-  void move(int32_t node, const Vec3& p, const double* hex_quality) {
+  // Moves the node to `p`, with the frame values that local_quality left in `scratch` there.
+  void move(int32_t node, const Vec3& p, const double* scratch) {
     mesh_.set_node(node, p);
-    int slot = 0;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i, ++slot)
-      quality_[node_hexes_.hexes[i]] = hex_quality[slot];
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+      const int32_t h = node_hexes_.hexes[i];
+      const int k = local_corner(mesh_.hex(h), node);
+      const double* in = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      HexFrames& f = frames_[slot_[h]];
+      f.quality = in[0];
+      f.corner[k] = in[1];
+      for (int e = 0; e < 3; ++e) f.corner[kHexCornerNeighbors[k][e]] = in[2 + e];
+    }
   }
 
   // Average of the hex-edge neighbours that share every constraint of the node: surface
@@ -156,8 +143,8 @@ class Smoother {
       for (double step : {1.0, 0.5}) {
         const Vec3 p = project_to_constraint(current + step * (target - current),
                                              constraints_[node], surfaces_, box_);
-        const double after = local_quality(node, p, scratch.data());
-        if (after >= std::min(before, floor)) {
+        const double lowest = std::min(before, floor);
+        if (local_quality(node, p, scratch.data(), lowest) >= lowest) {
           move(node, p, scratch.data());
           mark_neighbourhood(node, next_active);
           break;
@@ -190,11 +177,13 @@ class Smoother {
     double step = last_step_[node] > 0 ? std::min(max_step, 2.0 * last_step_[node]) : max_step;
     double last_success = min_step;
     // A smooth stand-in for the worst quality, so the search does not stall where two hexes
-    // are equally bad: the sum of 1/(1+q)^8 over the node's hexes (q >= -1).
-    auto badness = [n](const double* q) {
+    // are equally bad: the sum of 1/(1+q)^8 over the node's hexes (q >= -1; the hex
+    // qualities that local_quality left in the scratch).
+    auto badness = [n](const double* scratch) {
       double sum = 0;
       for (int i = 0; i < n; ++i) {
-        const double t = 1.0 / (1.0 + q[i]), t2 = t * t, t4 = t2 * t2;
+        const double q = scratch[kScratch * i];
+        const double t = 1.0 / (1.0 + q), t2 = t * t, t4 = t2 * t2;
         sum += t4 * t4;
       }
       return sum;
@@ -291,8 +280,8 @@ class Smoother {
       ensure_scratch(scratch, node);
       // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
       // the worst hex must not get worse.
-      if (local_quality(node, p, scratch.data()) < (valid ? -INFINITY : current_quality(node)))
-        continue;
+      const double lowest = valid ? -INFINITY : current_quality(node);
+      if (local_quality(node, p, scratch.data(), lowest) < lowest) continue;
       move(node, p, scratch.data());
       return valid ? plain.value - e.value : INFINITY;
     }
@@ -325,7 +314,8 @@ class Smoother {
       ensure_scratch(scratch, node);
       for (double way = 1; way >= 0.125; way *= 0.5) {
         const Vec3 p = current + way * (target - current);
-        if (local_quality(node, p, scratch.data()) < std::min(before, floor)) continue;
+        const double lowest = std::min(before, floor);
+        if (local_quality(node, p, scratch.data(), lowest) < lowest) continue;
         move(node, p, scratch.data());
         break;
       }
@@ -353,8 +343,34 @@ class Smoother {
   }
 
  private:
+  // Movable nodes within `layers` hex layers of the surface nodes.
+  std::vector<int32_t> band(int32_t layers) const {
+    std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+      if (constraints_[n].on_surface()) {
+        depth[n] = 0;
+        frontier.push_back(n);
+      }
+    for (int32_t layer = 1; layer <= layers; ++layer) {
+      std::vector<int32_t> next;
+      for (int32_t n : frontier)
+        for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
+          for (int k = 0; k < 8; ++k) {
+            const int32_t m = mesh_.hex(node_hexes_.hexes[i])[k];
+            if (depth[m] >= 0) continue;
+            depth[m] = layer;
+            next.push_back(m);
+          }
+      frontier.swap(next);
+    }
+    std::vector<int32_t> nodes;
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+      if (depth[n] >= 0 && !constraints_[n].is_fixed()) nodes.push_back(n);
+    return nodes;
+  }
+
   void ensure_scratch(std::vector<double>& scratch, int32_t node) const {
-    const size_t n = static_cast<size_t>(node_hexes_.count(node));
+    const size_t n = static_cast<size_t>(kScratch * node_hexes_.count(node));
     if (scratch.size() < n) scratch.resize(n);
   }
 
@@ -400,8 +416,17 @@ class Smoother {
   const std::vector<NodeConstraint>& constraints_;
   const std::vector<SurfaceQuery>& surfaces_;
   Box box_;
+  // Per hex around the band: its quality and the values of its corner frames.
+  struct HexFrames {
+    double quality;
+    double corner[8];
+  };
+  static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
+
   NodeHexes node_hexes_;
-  std::vector<double> quality_;
+  std::vector<int32_t> nodes_;
+  std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
+  std::vector<HexFrames> frames_;
   std::vector<float> last_step_;  // per node: the compass step of its last improvement
 };
 
@@ -410,9 +435,9 @@ class Smoother {
 SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
                         const std::vector<SurfaceQuery>& surfaces, const Box& box,
                         const SmoothOptions& options, const ProgressFn& progress) {
-  Smoother smoother(mesh, constraints, surfaces, box);
+  Smoother smoother(mesh, constraints, surfaces, box, options.band_layers);
   SmoothStats stats;
-  const std::vector<int32_t> nodes = smoother.band(options.band_layers);
+  const std::vector<int32_t>& nodes = smoother.nodes();
   stats.band_nodes = static_cast<int64_t>(nodes.size());
   const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes;
   int done = 0;

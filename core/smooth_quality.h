@@ -1,0 +1,57 @@
+// What the smoother raises: the lower of the scaled Jacobian and the shape of a hex (the
+// scaled Jacobian alone lets hexes flatten into slabs with right angles), cubed where it is
+// positive: shape^3 needs no cube root, whose last bit differs between libms, and cubing keeps
+// the order. Negative when some frame is inverted, so raising it also untangles.
+//
+// It is the minimum of one value per Jacobian frame (frame_quality), so that the smoother can
+// keep the values of the corner frames a moved node does not enter and re-evaluate only the
+// other five: cubing is monotonic in floating point too, so the minimum of the cubes is the
+// cube of the minimum, bit for bit.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/hex_mesh.h"
+
+namespace hexcut {
+
+// A frame's value: its scaled Jacobian where that is <= 0, else the lower of its cube and the
+// frame's shape^3 = 27 alpha^2 / (|a|^2+|b|^2+|c|^2)^3 (the centre frame has no shape term);
+// -infinity for a degenerate frame (a zero-length edge or axis).
+inline double frame_quality(const Vec3& a, const Vec3& b, const Vec3& c, bool with_shape) {
+  const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
+  const double alpha = a.dot(b.cross(c));
+  const double length = std::sqrt(la * lb * lc);
+  if (!(length > 0)) return -INFINITY;
+  const double sj = alpha / length;
+  if (sj <= 0) return sj;
+  const double sj_cubed = sj * sj * sj;
+  if (!with_shape) return sj_cubed;
+  const double sum = la + lb + lc;
+  return std::min(sj_cubed, 27 * alpha * alpha / (sum * sum * sum));
+}
+
+inline double corner_quality(const HexCorners& p, int k) {
+  const int* n = kHexCornerNeighbors[k];
+  return frame_quality(p[n[0]] - p[k], p[n[1]] - p[k], p[n[2]] - p[k], true);
+}
+
+inline double centre_quality(const HexCorners& p) {
+  const auto [x1, x2, x3] = hex_principal_axes(p);
+  return frame_quality(x1, x2, x3, false);
+}
+
+// The hex's quality from the minimum of its frame values: -1 if a frame is degenerate.
+inline double hex_quality_of(double worst_frame) {
+  return worst_frame == -INFINITY ? -1 : worst_frame;
+}
+
+// The corners whose frames contain corner k: k itself and its three edge neighbours (bit j
+// for corner j).
+inline int frames_with_corner(int k) {
+  const int* n = kHexCornerNeighbors[k];
+  return (1 << k) | (1 << n[0]) | (1 << n[1]) | (1 << n[2]);
+}
+
+}  // namespace hexcut
