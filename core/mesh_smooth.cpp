@@ -43,6 +43,7 @@ class Smoother {
         f.quality = hex_quality_of(worst);
         frames_.push_back(f);
       }
+    find_laplacian_neighbours();
   }
 
   // The movable nodes.
@@ -58,23 +59,25 @@ class Smoother {
     double worst = INFINITY;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       const int32_t h = node_hexes_.hexes[i];
-      const int32_t* hex = mesh_.hex(h);
-      const int k = local_corner(hex, node);
+      const int k = local_corner(mesh_.hex(h), node);
       HexCorners corners = mesh_.corners(h);
       corners[k] = p;
-      const HexFrames& kept = frames_[slot_[h]];
       double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
-      const int changed = frames_with_corner(k);
-      double hex_worst = INFINITY;
-      for (int j = 0; j < 8; ++j)
-        if (!(changed & (1 << j))) hex_worst = std::min(hex_worst, kept.corner[j]);
+      // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a
+      // frame is degenerate).
       out[1] = corner_quality(corners, k);
-      hex_worst = std::min(hex_worst, out[1]);
+      if (std::max(out[1], -1.0) < give_up) return out[1];
+      double hex_worst = out[1];
       for (int e = 0; e < 3; ++e) {
         out[2 + e] = corner_quality(corners, kHexCornerNeighbors[k][e]);
+        if (std::max(out[2 + e], -1.0) < give_up) return out[2 + e];
         hex_worst = std::min(hex_worst, out[2 + e]);
       }
       hex_worst = std::min(hex_worst, centre_quality(corners));
+      const HexFrames& kept = frames_[slot_[h]];
+      const int changed = frames_with_corner(k);
+      for (int j = 0; j < 8; ++j)
+        if (!(changed & (1 << j))) hex_worst = std::min(hex_worst, kept.corner[j]);
       out[0] = hex_quality_of(hex_worst);
       worst = std::min(worst, out[0]);
       if (worst < give_up) break;
@@ -103,39 +106,19 @@ class Smoother {
     }
   }
 
-  // Average of the hex-edge neighbours that share every constraint of the node: surface
-  // neighbours for a surface node, curve neighbours for a curve node, all for a free node.
-  bool laplacian_target(int32_t node, Vec3& target) const {
-    // Distinct neighbours: an edge shared by several hexes counts once.
-    int32_t neighbours[64];
-    int count = 0;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
-      const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
-      const int local = local_corner(hex, node);
-      for (int e = 0; e < 3 && count < 64; ++e) {
-        const int32_t m = hex[kHexCornerNeighbors[local][e]];
-        if (!constraints_[m].within(constraints_[node])) continue;
-        if (std::find(neighbours, neighbours + count, m) == neighbours + count)
-          neighbours[count++] = m;
-      }
-    }
-    // A curve node with one curve neighbour would slide onto it.
-    if (count == 0 || (count < 2 && constraints_[node].constrained_dimensions() > 0)) return false;
-    Vec3 sum = Vec3::Zero();
-    for (int i = 0; i < count; ++i) sum += mesh_.node(neighbours[i]);
-    target = sum / count;
-    return true;
-  }
-
   // One sweep over the nodes marked active; marks for the next sweep the neighbourhoods of the
-  // nodes that moved (the rest of the band has converged and is not visited again).
-  void laplacian_sweep(const std::vector<int32_t>& nodes, double floor,
-                       std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
+  // nodes that moved (the rest of the band has converged and is not visited again). Each node
+  // moves towards the average of its Laplacian neighbours.
+  void laplacian_sweep(double floor, std::vector<uint8_t>& active,
+                       std::vector<uint8_t>& next_active) {
     std::vector<double> scratch(64);
-    for (int32_t node : nodes) {
-      if (!active[node]) continue;
-      Vec3 target;
-      if (!laplacian_target(node, target)) continue;
+    for (size_t b = 0; b < nodes_.size(); ++b) {
+      const int32_t node = nodes_[b];
+      const int32_t first = laplacian_offsets_[b], count = laplacian_offsets_[b + 1] - first;
+      if (!active[node] || count == 0) continue;
+      Vec3 sum = Vec3::Zero();
+      for (int32_t i = 0; i < count; ++i) sum += mesh_.node(laplacian_neighbours_[first + i]);
+      const Vec3 target = sum / count;
       const Vec3 current = mesh_.node(node);
       if ((target - current).squaredNorm() < 1e-10 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
@@ -163,13 +146,16 @@ class Smoother {
   int32_t num_nodes() const { return mesh_.num_nodes(); }
 
   // Compass search on the node's free directions for the move that raises the worst scaled
-  // Jacobian of its hexes the most.
-  bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch) {
+  // Jacobian of its hexes the most. `scratch` and `best_scratch` take local_quality's values
+  // of the trial position and of the best one.
+  bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
+                     std::vector<double>& best_scratch) {
     ensure_scratch(scratch, node);
+    ensure_scratch(best_scratch, node);
     const int n = node_hexes_.count(node);
     const NodeConstraint& c = constraints_[node];
     const Vec3 start = mesh_.node(node);
-    std::vector<Vec3> directions = free_directions(node, start);
+    const Directions directions = free_directions(node, start);
     if (directions.empty()) return false;
     // A node searched before starts at twice its last successful step: it is near its
     // optimum, and the coarse levels would be evaluated in vain.
@@ -193,7 +179,8 @@ class Smoother {
     double best = badness(scratch.data());
     const double initial = best, initial_worst = best_worst;
     Vec3 position = start;
-    std::vector<double> best_scratch(scratch.begin(), scratch.end());
+    const size_t used = static_cast<size_t>(kScratch * n);
+    std::copy_n(scratch.data(), used, best_scratch.data());
     for (; step >= min_step; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
@@ -213,7 +200,7 @@ class Smoother {
               best_worst = worst;
               best_p = p;
               last_success = step;
-              best_scratch = scratch;
+              std::copy_n(scratch.data(), used, best_scratch.data());
               improved = true;
             }
           }
@@ -233,7 +220,7 @@ class Smoother {
   // Returns how much the energy fell (infinity while untangling; 0 when it stayed).
   double newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch) {
     const Vec3 x0 = mesh_.node(node);
-    const std::vector<Vec3> directions = free_directions(node, x0);
+    const Directions directions = free_directions(node, x0);
     if (directions.empty()) return 0;
     const double length = mean_edge_length(node);
     const NodeEnergy plain = node_energy(mesh_, node_hexes_, node, x0, 0, true);
@@ -244,7 +231,7 @@ class Smoother {
         plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
     const NodeEnergy start =
         delta > 0 ? node_energy(mesh_, node_hexes_, node, x0, delta, true) : plain;
-    const int m = static_cast<int>(directions.size());
+    const int m = directions.size();
     double gradient[3], hessian[3][3], step[3];
     double gradient_norm = 0;
     for (int i = 0; i < m; ++i) {
@@ -326,11 +313,11 @@ class Smoother {
   // moved for the next pass (a node whose hexes did not change would search in vain again).
   int64_t optimise(const std::vector<int32_t>& nodes, double target, bool soft,
                    std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
-    std::vector<double> scratch(64);
+    std::vector<double> scratch(64), best_scratch(64);
     int64_t count = 0;
     for (int32_t node : nodes) {
       if (!active[node] || current_quality(node) >= target) continue;
-      if (!optimise_node(node, soft, scratch)) continue;
+      if (!optimise_node(node, soft, scratch, best_scratch)) continue;
       ++count;
       mark_neighbourhood(node, next_active);
     }
@@ -343,6 +330,44 @@ class Smoother {
   }
 
  private:
+  // A few directions, without allocating (free_directions is called for every node visit).
+  struct Directions {
+    Vec3 v[6];  // 3 plane and 3 surface normals at most
+    int count = 0;
+    void add(const Vec3& d) { v[count++] = d; }
+    const Vec3* begin() const { return v; }
+    const Vec3* end() const { return v + count; }
+    int size() const { return count; }
+    bool empty() const { return count == 0; }
+    const Vec3& operator[](int i) const { return v[i]; }
+  };
+
+  // Per band node, its hex-edge neighbours that share every constraint of the node: surface
+  // neighbours for a surface node, curve neighbours for a curve node, all for a free node;
+  // none where the Laplacian must not move it.
+  void find_laplacian_neighbours() {
+    laplacian_offsets_.push_back(0);
+    for (int32_t node : nodes_) {
+      // Distinct neighbours: an edge shared by several hexes counts once.
+      int32_t neighbours[64];
+      int count = 0;
+      for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+        const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
+        const int local = local_corner(hex, node);
+        for (int e = 0; e < 3 && count < 64; ++e) {
+          const int32_t m = hex[kHexCornerNeighbors[local][e]];
+          if (!constraints_[m].within(constraints_[node])) continue;
+          if (std::find(neighbours, neighbours + count, m) == neighbours + count)
+            neighbours[count++] = m;
+        }
+      }
+      // A curve node with one curve neighbour would slide onto it.
+      if (count >= 2 || (count == 1 && constraints_[node].constrained_dimensions() == 0))
+        laplacian_neighbours_.insert(laplacian_neighbours_.end(), neighbours, neighbours + count);
+      laplacian_offsets_.push_back(static_cast<int32_t>(laplacian_neighbours_.size()));
+    }
+  }
+
   // Movable nodes within `layers` hex layers of the surface nodes.
   std::vector<int32_t> band(int32_t layers) const {
     std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
@@ -389,25 +414,23 @@ class Smoother {
   }
 
   // Orthonormal directions in which the node may move (tangent to its surfaces and planes).
-  std::vector<Vec3> free_directions(int32_t node, const Vec3& p) const {
+  Directions free_directions(int32_t node, const Vec3& p) const {
     const NodeConstraint& c = constraints_[node];
-    std::vector<Vec3> normals;
-    for (int axis = 0; axis < 3; ++axis)
-      if (c.planes & (3 << (2 * axis))) normals.push_back(Vec3::Unit(axis));
-    for (int s = 0; s < c.num_surfaces; ++s)
-      normals.push_back(surfaces_[c.surfaces[s]].closest(p).normal);
-    std::vector<Vec3> basis;
-    for (const Vec3& n : normals) {
+    Directions basis;  // of the normals of its planes and surfaces
+    auto add_normal = [&basis](const Vec3& n) {
       Vec3 u = n;
       for (const Vec3& b : basis) u -= u.dot(b) * b;
-      if (u.norm() > 1e-6) basis.push_back(u.normalized());
-    }
-    std::vector<Vec3> free;
+      if (u.norm() > 1e-6) basis.add(u.normalized());
+    };
+    for (int axis = 0; axis < 3; ++axis)
+      if (c.planes & (3 << (2 * axis))) add_normal(Vec3::Unit(axis));
+    for (int s = 0; s < c.num_surfaces; ++s) add_normal(surfaces_[c.surfaces[s]].closest(p).normal);
+    Directions free;
     for (int axis = 0; axis < 3 && basis.size() + free.size() < 3; ++axis) {
       Vec3 u = Vec3::Unit(axis);
       for (const Vec3& b : basis) u -= u.dot(b) * b;
       for (const Vec3& f : free) u -= u.dot(f) * f;
-      if (u.norm() > 1e-3) free.push_back(u.normalized());
+      if (u.norm() > 1e-3) free.add(u.normalized());
     }
     return free;
   }
@@ -425,6 +448,7 @@ class Smoother {
 
   NodeHexes node_hexes_;
   std::vector<int32_t> nodes_;
+  std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;
   std::vector<float> last_step_;  // per node: the compass step of its last improvement
@@ -449,7 +473,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
   };
   for (int i = 0; i < options.laplacian_iterations; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    smoother.laplacian_sweep(nodes, cube(options.laplacian_floor), active, next_active);
+    smoother.laplacian_sweep(cube(options.laplacian_floor), active, next_active);
     start_next_sweep();
   }
   // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
