@@ -33,15 +33,7 @@ class Smoother {
       for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h) {
         if (slot_[*h] >= 0) continue;
         slot_[*h] = static_cast<int32_t>(frames_.size());
-        const HexCorners p = mesh.corners(*h);
-        HexFrames f;
-        double worst = centre_quality(p);
-        for (int k = 0; k < 8; ++k) {
-          f.corner[k] = corner_quality(p, k);
-          worst = std::min(worst, f.corner[k]);
-        }
-        f.quality = hex_quality_of(worst);
-        frames_.push_back(f);
+        frames_.push_back(evaluate_frames(*h));
       }
     find_laplacian_neighbours();
   }
@@ -49,13 +41,19 @@ class Smoother {
   // The movable nodes.
   const std::vector<int32_t>& nodes() const { return nodes_; }
 
+  // Exact values for the frames that the Laplacian left at its floor.
+  void refresh_frames() {
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
+      if (slot_[h] >= 0) frames_[slot_[h]] = evaluate_frames(h);
+  }
+
   // Worst quality of the hexes around `node` if it stood at `p`; keeps in `scratch`, per hex
   // of the node, kScratch values for move(): the hex's quality, then the values of the frames
   // at the node's corner and at its three edge neighbours (the other four keep theirs).
   // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
-  // rejects such a position anyway).
-  double local_quality(int32_t node, const Vec3& p, double* scratch,
-                       double give_up = -INFINITY) const {
+  // rejects such a position anyway). With a bound, frames certainly above it take its value.
+  double local_quality(int32_t node, const Vec3& p, double* scratch, double give_up = -INFINITY,
+                       const QualityBound* bound = nullptr) const {
     double worst = INFINITY;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       const int32_t h = node_hexes_.hexes[i];
@@ -65,15 +63,15 @@ class Smoother {
       double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
       // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a
       // frame is degenerate).
-      out[1] = corner_quality(corners, k);
+      out[1] = corner_quality(corners, k, bound);
       if (std::max(out[1], -1.0) < give_up) return out[1];
       double hex_worst = out[1];
       for (int e = 0; e < 3; ++e) {
-        out[2 + e] = corner_quality(corners, kHexCornerNeighbors[k][e]);
+        out[2 + e] = corner_quality(corners, kHexCornerNeighbors[k][e], bound);
         if (std::max(out[2 + e], -1.0) < give_up) return out[2 + e];
         hex_worst = std::min(hex_worst, out[2 + e]);
       }
-      hex_worst = std::min(hex_worst, centre_quality(corners));
+      hex_worst = std::min(hex_worst, centre_quality(corners, bound));
       const HexFrames& kept = frames_[slot_[h]];
       const int changed = frames_with_corner(k);
       for (int j = 0; j < 8; ++j)
@@ -108,8 +106,10 @@ class Smoother {
 
   // One sweep over the nodes marked active; marks for the next sweep the neighbourhoods of the
   // nodes that moved (the rest of the band has converged and is not visited again). Each node
-  // moves towards the average of its Laplacian neighbours.
-  void laplacian_sweep(double floor, std::vector<uint8_t>& active,
+  // moves towards the average of its Laplacian neighbours, unless a hex would fall below both
+  // the floor and where it was. Qualities are only compared with values at most the floor:
+  // frames certainly above it keep the floor as their value (refresh_frames() afterwards).
+  void laplacian_sweep(const QualityBound& floor, std::vector<uint8_t>& active,
                        std::vector<uint8_t>& next_active) {
     std::vector<double> scratch(64);
     for (size_t b = 0; b < nodes_.size(); ++b) {
@@ -126,8 +126,8 @@ class Smoother {
       for (double step : {1.0, 0.5}) {
         const Vec3 p = project_to_constraint(current + step * (target - current),
                                              constraints_[node], surfaces_, box_);
-        const double lowest = std::min(before, floor);
-        if (local_quality(node, p, scratch.data(), lowest) >= lowest) {
+        const double lowest = std::min(before, floor.value);
+        if (local_quality(node, p, scratch.data(), lowest, &floor) >= lowest) {
           move(node, p, scratch.data());
           mark_neighbourhood(node, next_active);
           break;
@@ -330,6 +330,25 @@ class Smoother {
   }
 
  private:
+  // Per hex around the band: its quality and the values of its corner frames.
+  struct HexFrames {
+    double quality;
+    double corner[8];
+  };
+  static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
+
+  HexFrames evaluate_frames(int32_t h) const {
+    const HexCorners p = mesh_.corners(h);
+    HexFrames f;
+    double worst = centre_quality(p);
+    for (int k = 0; k < 8; ++k) {
+      f.corner[k] = corner_quality(p, k);
+      worst = std::min(worst, f.corner[k]);
+    }
+    f.quality = hex_quality_of(worst);
+    return f;
+  }
+
   // A few directions, without allocating (free_directions is called for every node visit).
   struct Directions {
     Vec3 v[6];  // 3 plane and 3 surface normals at most
@@ -439,13 +458,6 @@ class Smoother {
   const std::vector<NodeConstraint>& constraints_;
   const std::vector<SurfaceQuery>& surfaces_;
   Box box_;
-  // Per hex around the band: its quality and the values of its corner frames.
-  struct HexFrames {
-    double quality;
-    double corner[8];
-  };
-  static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
-
   NodeHexes node_hexes_;
   std::vector<int32_t> nodes_;
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
@@ -471,11 +483,13 @@ SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constr
     active.swap(next_active);
     std::fill(next_active.begin(), next_active.end(), 0);
   };
+  const QualityBound laplacian_floor(options.laplacian_floor);
   for (int i = 0; i < options.laplacian_iterations; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    smoother.laplacian_sweep(cube(options.laplacian_floor), active, next_active);
+    smoother.laplacian_sweep(laplacian_floor, active, next_active);
     start_next_sweep();
   }
+  smoother.refresh_frames();
   // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
   // the poor hexes everywhere at once.
   std::fill(active.begin(), active.end(), 1);

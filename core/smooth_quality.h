@@ -16,13 +16,40 @@
 
 namespace hexcut {
 
+// A quality F = s^3 (s > 0) that a caller only compares with values <= F (the Laplacian's
+// floor): a frame certainly at least F may then take the value F itself, which a test without
+// the square root and the divisions decides. Certainly: with a relative margin far above the
+// rounding errors of the few operations involved, and only for products in the normal range.
+struct QualityBound {
+  explicit QualityBound(double s)
+      : value(s * s * s),
+        sj_squared(s * (1 + kMargin) * s * (1 + kMargin)),
+        shape_cubed(value * (1 + kMargin)) {}
+  static constexpr double kMargin = 1e-9;
+  double value;        // F, computed as the smoother computes its floor
+  double sj_squared;   // a frame with alpha^2 above this times |a|^2|b|^2|c|^2 has sj^3 >= F
+  double shape_cubed;  // one with 27 alpha^2 above this times (|a|^2+|b|^2+|c|^2)^3 shape^3 >= F
+};
+
+inline bool in_normal_range(double x) { return x >= 1e-250 && x <= 1e250; }
+
 // A frame's value: its scaled Jacobian where that is <= 0, else the lower of its cube and the
 // frame's shape^3 = 27 alpha^2 / (|a|^2+|b|^2+|c|^2)^3 (the centre frame has no shape term);
-// -infinity for a degenerate frame (a zero-length edge or axis).
-inline double frame_quality(const Vec3& a, const Vec3& b, const Vec3& c, bool with_shape) {
+// -infinity for a degenerate frame (a zero-length edge or axis). With a bound, bound->value
+// where the frame's value is certainly at least that.
+inline double frame_quality(const Vec3& a, const Vec3& b, const Vec3& c, bool with_shape,
+                            const QualityBound* bound = nullptr) {
   const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
   const double alpha = a.dot(b.cross(c));
-  const double length = std::sqrt(la * lb * lc);
+  const double product = la * lb * lc;
+  if (bound && alpha > 0 && in_normal_range(product) &&
+      alpha * alpha >= bound->sj_squared * product) {
+    if (!with_shape) return bound->value;
+    const double sum = la + lb + lc, sum_cubed = sum * sum * sum;
+    if (in_normal_range(sum_cubed) && 27 * alpha * alpha >= bound->shape_cubed * sum_cubed)
+      return bound->value;
+  }
+  const double length = std::sqrt(product);
   if (!(length > 0)) return -INFINITY;
   const double sj = alpha / length;
   if (sj <= 0) return sj;
@@ -32,14 +59,14 @@ inline double frame_quality(const Vec3& a, const Vec3& b, const Vec3& c, bool wi
   return std::min(sj_cubed, 27 * alpha * alpha / (sum * sum * sum));
 }
 
-inline double corner_quality(const HexCorners& p, int k) {
+inline double corner_quality(const HexCorners& p, int k, const QualityBound* bound = nullptr) {
   const int* n = kHexCornerNeighbors[k];
-  return frame_quality(p[n[0]] - p[k], p[n[1]] - p[k], p[n[2]] - p[k], true);
+  return frame_quality(p[n[0]] - p[k], p[n[1]] - p[k], p[n[2]] - p[k], true, bound);
 }
 
-inline double centre_quality(const HexCorners& p) {
+inline double centre_quality(const HexCorners& p, const QualityBound* bound = nullptr) {
   const auto [x1, x2, x3] = hex_principal_axes(p);
-  return frame_quality(x1, x2, x3, false);
+  return frame_quality(x1, x2, x3, false, bound);
 }
 
 // The hex's quality from the minimum of its frame values: -1 if a frame is degenerate.
