@@ -47,20 +47,36 @@ class Smoother {
       if (slot_[h] >= 0) frames_[slot_[h]] = evaluate_frames(h);
   }
 
-  // Worst quality of the hexes around `node` if it stood at `p`; keeps in `scratch`, per hex
-  // of the node, kScratch values for move(): the hex's quality, then the values of the frames
-  // at the node's corner and at its three edge neighbours (the other four keep theirs).
+  // Copies the node's hexes for local_quality and node_energy, which evaluate them with the
+  // node at many trial positions; sizes `scratch` for them.
+  void load_star(int32_t node, std::vector<double>& scratch) {
+    star_.load(mesh_, node_hexes_, node);
+    kept_.clear();
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+      // The frames at the four corners the node does not enter keep their values.
+      const HexFrames& f = frames_[slot_[node_hexes_.hexes[i]]];
+      const int changed = frames_with_corner(star_.hexes[i - node_hexes_.offsets[node]].corner);
+      double kept = INFINITY;
+      for (int j = 0; j < 8; ++j)
+        if (!(changed & (1 << j))) kept = std::min(kept, f.corner[j]);
+      kept_.push_back(kept);
+    }
+    ensure_scratch(scratch, node);
+  }
+
+  // Worst quality of the hexes around the node of load_star() if it stood at `p`; keeps in
+  // `scratch`, per hex of the node, kScratch values for move(): the hex's quality, then the
+  // values of the frames at the node's corner and at its three edge neighbours.
   // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
   // rejects such a position anyway). With a bound, frames certainly above it take its value.
-  double local_quality(int32_t node, const Vec3& p, double* scratch, double give_up = -INFINITY,
+  double local_quality(const Vec3& p, double* scratch, double give_up = -INFINITY,
                        const QualityBound* bound = nullptr) const {
     double worst = INFINITY;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
-      const int32_t h = node_hexes_.hexes[i];
-      const int k = local_corner(mesh_.hex(h), node);
-      HexCorners corners = mesh_.corners(h);
+    for (size_t i = 0; i < star_.hexes.size(); ++i) {
+      const int k = star_.hexes[i].corner;
+      HexCorners corners = star_.hexes[i].corners;
       corners[k] = p;
-      double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      double* out = scratch + kScratch * i;
       // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a
       // frame is degenerate).
       out[1] = corner_quality(corners, k, bound);
@@ -72,11 +88,7 @@ class Smoother {
         hex_worst = std::min(hex_worst, out[2 + e]);
       }
       hex_worst = std::min(hex_worst, centre_quality(corners, bound));
-      const HexFrames& kept = frames_[slot_[h]];
-      const int changed = frames_with_corner(k);
-      for (int j = 0; j < 8; ++j)
-        if (!(changed & (1 << j))) hex_worst = std::min(hex_worst, kept.corner[j]);
-      out[0] = hex_quality_of(hex_worst);
+      out[0] = hex_quality_of(std::min(hex_worst, kept_[i]));
       worst = std::min(worst, out[0]);
       if (worst < give_up) break;
     }
@@ -122,12 +134,12 @@ class Smoother {
       const Vec3 current = mesh_.node(node);
       if ((target - current).squaredNorm() < 1e-10 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
-      ensure_scratch(scratch, node);
+      load_star(node, scratch);
       for (double step : {1.0, 0.5}) {
         const Vec3 p = project_to_constraint(current + step * (target - current),
                                              constraints_[node], surfaces_, box_);
         const double lowest = std::min(before, floor.value);
-        if (local_quality(node, p, scratch.data(), lowest, &floor) >= lowest) {
+        if (local_quality(p, scratch.data(), lowest, &floor) >= lowest) {
           move(node, p, scratch.data());
           mark_neighbourhood(node, next_active);
           break;
@@ -150,13 +162,13 @@ class Smoother {
   // of the trial position and of the best one.
   bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
                      std::vector<double>& best_scratch) {
-    ensure_scratch(scratch, node);
-    ensure_scratch(best_scratch, node);
     const int n = node_hexes_.count(node);
     const NodeConstraint& c = constraints_[node];
     const Vec3 start = mesh_.node(node);
     const Directions directions = free_directions(node, start);
     if (directions.empty()) return false;
+    load_star(node, scratch);
+    ensure_scratch(best_scratch, node);
     // A node searched before starts at twice its last successful step: it is near its
     // optimum, and the coarse levels would be evaluated in vain.
     const double max_step = 0.25 * mean_edge_length(node), min_step = max_step / 32;
@@ -175,7 +187,7 @@ class Smoother {
       return sum;
     };
     double best_worst = current_quality(node);
-    local_quality(node, start, scratch.data());
+    local_quality(start, scratch.data());
     double best = badness(scratch.data());
     const double initial = best, initial_worst = best_worst;
     Vec3 position = start;
@@ -189,7 +201,7 @@ class Smoother {
         for (const Vec3& d : directions)
           for (double sign : {1.0, -1.0}) {
             const Vec3 p = project_to_constraint(position + sign * step * d, c, surfaces_, box_);
-            const double worst = local_quality(node, p, scratch.data(), best_worst);
+            const double worst = local_quality(p, scratch.data(), best_worst);
             if (worst < best_worst) continue;
             const double b = badness(scratch.data());
             // Raise the worst hex first; where it cannot rise, improve the rest without
@@ -223,14 +235,14 @@ class Smoother {
     const Directions directions = free_directions(node, x0);
     if (directions.empty()) return 0;
     const double length = mean_edge_length(node);
-    const NodeEnergy plain = node_energy(mesh_, node_hexes_, node, x0, 0, true);
+    load_star(node, scratch);
+    const NodeEnergy plain = node_energy(star_, x0, 0, true);
     const bool valid = plain.min_det > 0;
     // The regularisation of Escobar et al.: delta^2 = eps (eps - min det) below eps.
     const double epsilon = 1e-3 * length * length * length;
     const double delta =
         plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
-    const NodeEnergy start =
-        delta > 0 ? node_energy(mesh_, node_hexes_, node, x0, delta, true) : plain;
+    const NodeEnergy start = delta > 0 ? node_energy(star_, x0, delta, true) : plain;
     const int m = directions.size();
     double gradient[3], hessian[3][3], step[3];
     double gradient_norm = 0;
@@ -245,9 +257,7 @@ class Smoother {
     Vec3 hessian_columns[3];
     for (int j = 0; j < m; ++j)
       hessian_columns[j] =
-          (node_energy(mesh_, node_hexes_, node, x0 + h * directions[j], delta, true).gradient -
-           start.gradient) /
-          h;
+          (node_energy(star_, x0 + h * directions[j], delta, true).gradient - start.gradient) / h;
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < m; ++j)
         hessian[i][j] =
@@ -262,13 +272,12 @@ class Smoother {
     if (s.norm() > 0.5 * length) s *= 0.5 * length / s.norm();
     for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
       const Vec3 p = project_to_constraint(x0 + s, constraints_[node], surfaces_, box_);
-      const NodeEnergy e = node_energy(mesh_, node_hexes_, node, p, valid ? 0 : delta, false);
+      const NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, false);
       if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
-      ensure_scratch(scratch, node);
       // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
       // the worst hex must not get worse.
       const double lowest = valid ? -INFINITY : current_quality(node);
-      if (local_quality(node, p, scratch.data(), lowest) < lowest) continue;
+      if (local_quality(p, scratch.data(), lowest) < lowest) continue;
       move(node, p, scratch.data());
       return valid ? plain.value - e.value : INFINITY;
     }
@@ -298,11 +307,11 @@ class Smoother {
       const Vec3 target = project_to_constraint(current, constraints_[node], surfaces_, box_);
       if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
-      ensure_scratch(scratch, node);
+      load_star(node, scratch);
       for (double way = 1; way >= 0.125; way *= 0.5) {
         const Vec3 p = current + way * (target - current);
         const double lowest = std::min(before, floor);
-        if (local_quality(node, p, scratch.data(), lowest) < lowest) continue;
+        if (local_quality(p, scratch.data(), lowest) < lowest) continue;
         move(node, p, scratch.data());
         break;
       }
@@ -463,6 +472,8 @@ class Smoother {
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;
+  NodeStar star_;                 // the hexes of the node being moved, see load_star
+  std::vector<double> kept_;      // per hex of star_: its least value of the frames kept
   std::vector<float> last_step_;  // per node: the compass step of its last improvement
 };
 

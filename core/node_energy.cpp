@@ -13,8 +13,13 @@ constexpr double kAxisSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 
 
 }  // namespace
 
-NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node,
-                       const Vec3& x, double delta, bool with_gradient) {
+void NodeStar::load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node) {
+  hexes.clear();
+  for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h)
+    hexes.push_back({mesh.corners(*h), local_corner(mesh.hex(*h), node)});
+}
+
+NodeEnergy node_energy(const NodeStar& star, const Vec3& x, double delta, bool with_gradient) {
   NodeEnergy out;
   // g: how the node enters the frame's columns.
   auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& g) {
@@ -24,10 +29,9 @@ NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t
     out.min_det = std::min(out.min_det, e.det);
     if (with_gradient) out.gradient += e.gradient;
   };
-  for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h) {
-    HexCorners p = mesh.corners(*h);
-    const int32_t* hex = mesh.hex(*h);
-    const int k = local_corner(hex, node);
+  for (const NodeStar::Hex& hex : star.hexes) {
+    HexCorners p = hex.corners;
+    const int k = hex.corner;
     p[k] = x;
     const int* n = kHexCornerNeighbors[k];
     add(p[n[0]] - x, p[n[1]] - x, p[n[2]] - x, Vec3(-1, -1, -1));

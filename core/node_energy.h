@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/hex_mesh.h"
 #include "core/mesh_topology.h"
@@ -18,8 +19,17 @@ struct NodeEnergy {
   Vec3 gradient{0, 0, 0};     // of value, with respect to the node's position
 };
 
-NodeEnergy node_energy(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node,
-                       const Vec3& x, double delta, bool with_gradient);
+// The hexes around a node, copied once for the many trial positions of the node.
+struct NodeStar {
+  struct Hex {
+    HexCorners corners;
+    int corner;  // the node's position among them
+  };
+  std::vector<Hex> hexes;
+  void load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node);
+};
+
+NodeEnergy node_energy(const NodeStar& star, const Vec3& x, double delta, bool with_gradient);
 
 // Solves H s = -g for a symmetric positive definite H of size m <= 3 (Cholesky); false when H
 // is not positive definite.

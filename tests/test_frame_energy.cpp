@@ -56,20 +56,22 @@ TEST_CASE("node energy: 40 unit frames around an interior node of a cube grid, z
   const NodeHexes node_hexes = build_node_hexes(mesh);
   const int32_t centre = 13;  // node (1, 1, 1)
   REQUIRE(mesh.node(centre).isApprox(Vec3(1, 1, 1)));
-  const NodeEnergy e = node_energy(mesh, node_hexes, centre, mesh.node(centre), 0, true);
+  NodeStar star;
+  star.load(mesh, node_hexes, centre);
+  REQUIRE(star.hexes.size() == 8);
+  const NodeEnergy e = node_energy(star, mesh.node(centre), 0, true);
   CHECK(e.value == Approx(8 * 5));
   CHECK(e.gradient.norm() < 1e-12);
   CHECK(e.min_det == Approx(1));
   // Moved off centre, the energy rises and its gradient matches finite differences.
   const Vec3 x(1.2, 0.9, 1.05);
-  const NodeEnergy moved = node_energy(mesh, node_hexes, centre, x, 0, true);
+  const NodeEnergy moved = node_energy(star, x, 0, true);
   CHECK(moved.value > e.value);
   for (int d = 0; d < 3; ++d) {
     const double h = 1e-6;
-    const double numeric =
-        (node_energy(mesh, node_hexes, centre, x + h * Vec3::Unit(d), 0, false).value -
-         node_energy(mesh, node_hexes, centre, x - h * Vec3::Unit(d), 0, false).value) /
-        (2 * h);
+    const double numeric = (node_energy(star, x + h * Vec3::Unit(d), 0, false).value -
+                            node_energy(star, x - h * Vec3::Unit(d), 0, false).value) /
+                           (2 * h);
     CHECK(moved.gradient[d] == Approx(numeric).epsilon(1e-6));
   }
 }
