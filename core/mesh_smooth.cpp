@@ -95,6 +95,19 @@ class Smoother {
     return worst;
   }
 
+  // What local_quality would leave in `scratch` for the node where it stands: the kept values.
+  void current_scratch(int32_t node, double* scratch) const {
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+      const int32_t h = node_hexes_.hexes[i];
+      const int k = local_corner(mesh_.hex(h), node);
+      const HexFrames& f = frames_[slot_[h]];
+      double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      out[0] = f.quality;
+      out[1] = f.corner[k];
+      for (int e = 0; e < 3; ++e) out[2 + e] = f.corner[kHexCornerNeighbors[k][e]];
+    }
+  }
+
   double current_quality(int32_t node) const {
     double worst = INFINITY;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i)
@@ -187,7 +200,7 @@ class Smoother {
       return sum;
     };
     double best_worst = current_quality(node);
-    local_quality(start, scratch.data());
+    current_scratch(node, scratch.data());
     double best = badness(scratch.data());
     const double initial = best, initial_worst = best_worst;
     Vec3 position = start;
