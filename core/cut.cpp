@@ -15,6 +15,7 @@
 #include "core/projection_surfaces.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
@@ -135,6 +136,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         std::to_string(static_cast<int64_t>(options.memory_limit_bytes / 1e6)) + " MB");
   const CutterPieces pieces{input_cutters, cutters, source};
   if (Status s = check_cutters_meet_box(pieces, grid.box, result.warnings); !s) return s;
+  if (Status s = check_open_cutters_span_box(pieces, grid, !options.box); !s) return s;
   if (Status s = check_self_intersections(pieces, options.keep, result.warnings); !s) return s;
   result.stats.grid_hexes = grid.num_cells();
   result.stats.box = grid.box;
@@ -185,7 +187,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = options.smooth_iterations;
-    const SmoothStats s = smooth_mesh(fitted.mesh, fitted.constraints, projection.patches(),
+    const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
+    const SmoothStats s = smooth_mesh(fitted.mesh, fitted.constraints, projection.patches(), unions,
                                       grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;

@@ -1,8 +1,10 @@
 // Smoothing of the fitted mesh near the cutting surfaces: a guarded Laplacian; Newton sweeps
 // on a frame energy (inverse mean ratio, regularised so that it untangles inverted hexes, see
 // core/frame_energy.h); then a pattern search that raises the worst scaled Jacobian and shape
-// around each poor node. Nodes keep their constraints: surface nodes slide on their surface,
-// feature-curve nodes on their curve, box nodes on the box.
+// around each poor node, and one on the two nodes of each edge of the poorest hexes. Nodes keep
+// their constraints: surface nodes slide on their surface, feature-curve nodes on their curve, box
+// nodes on the box (a node on a union of cutters changes surface where it slid inside the other
+// cutter).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include "core/hex_mesh.h"
 #include "core/node_constraint.h"
 #include "core/surface_query.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 
@@ -25,6 +28,8 @@ struct SmoothOptions {
   double over_relaxation = 1.5;       // factor on the Newton step
   double reprojection_floor = 0.3;    // a node moved onto its surface may lower a hex to this
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
+  int32_t edge_passes = 3;            // passes of joint moves of the two nodes of an edge
+  double edge_target_quality = 0.65;  // ... of the edges of hexes below this
 };
 
 struct SmoothStats {
@@ -32,8 +37,10 @@ struct SmoothStats {
   int64_t optimised_nodes = 0;
 };
 
-SmoothStats smooth_mesh(HexMesh& mesh, const std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const Box& box,
-                        const SmoothOptions& options, const ProgressFn& progress);
+// `constraints` change where a node that slid inside another cutter of its union is put on
+// the union's boundary (`unions`).
+SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const Box& box, const SmoothOptions& options, const ProgressFn& progress);
 
 }  // namespace hexcut

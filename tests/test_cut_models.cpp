@@ -60,8 +60,8 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
   const Case cases[] = {
       {"cylinder", Keep::kOutside, model_value("cylinder", "block_minus_cylinder_faceted"), 0.68},
       {"two_cylinders", Keep::kOutside, model_value("two_cylinders", "block_minus_union_analytic"),
-       0.52},
-      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.40},
+       0.62},
+      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.53},
       {"sphere", Keep::kInside, model_value("sphere", "mesh_volume"), 0.70},
       {"sphere", Keep::kOutside, block_minus_sphere, 0.64},
       {"wavy_sheet", Keep::kAll, 1.0, 0.68},
@@ -112,6 +112,20 @@ TEST_CASE("cut models: overlapping cutters subtract their union, not their sum")
     CHECK(mesh_volume(result->mesh) ==
           Approx(model_value("two_cylinders", "block_minus_union_analytic")).epsilon(0.01));
   }
+}
+
+TEST_CASE("cut models: two cylinders at 19 cells, their axes between grid planes") {
+  // There whole quads fell onto the curve where the cylinders meet (min scaled Jacobian 0.02):
+  // a quad with four curve nodes keeps only a diagonal pair on the curve.
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 19;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  CHECK(result->check.valid());
+  CHECK(result->quality[Metric::kScaledJacobian].min >= 0.45);
 }
 
 TEST_CASE("cut models: cylinder rims as feature curves") {
