@@ -53,6 +53,19 @@ double surface_distance_in_cells(const CutResult& r, const std::vector<TriSurfac
   return worst;
 }
 
+// A shared model cut (keep outside) on the paper's block [-0.5, 0.5]^3, checked valid.
+CutResult valid_block_cut(const std::string& file, int64_t cells) {
+  auto set = load_cutters(kModels + "/" + file);
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = cells;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  CHECK(result->check.valid());
+  return std::move(result.value());
+}
+
 }  // namespace
 
 TEST_CASE("cut models: the paper's cases at 20 cells") {
@@ -101,15 +114,9 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
 TEST_CASE("cut models: overlapping cutters subtract their union, not their sum") {
   // The same two cylinders as one mesh of two primitives and as an STL soup.
   for (const char* file : {"two_cylinders_one_mesh.glb", "two_cylinders.stl"}) {
-    auto set = load_cutters(kModels + "/" + file);
-    REQUIRE(set.ok());
-    CutOptions options;
-    options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-    options.cells = 20;
-    auto result = cut(set->surfaces, options);
-    REQUIRE(result.ok());
-    CHECK(result->check.valid());
-    CHECK(mesh_volume(result->mesh) ==
+    INFO(file);
+    const CutResult r = valid_block_cut(file, 20);
+    CHECK(mesh_volume(r.mesh) ==
           Approx(model_value("two_cylinders", "block_minus_union_analytic")).epsilon(0.01));
   }
 }
@@ -117,15 +124,8 @@ TEST_CASE("cut models: overlapping cutters subtract their union, not their sum")
 TEST_CASE("cut models: two cylinders at 19 cells, their axes between grid planes") {
   // There whole quads fell onto the curve where the cylinders meet (min scaled Jacobian 0.02):
   // a quad with four curve nodes keeps only a diagonal pair on the curve.
-  auto set = load_cutters(kModels + "/two_cylinders.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 19;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  CHECK(result->check.valid());
-  CHECK(result->quality[Metric::kScaledJacobian].min >= 0.45);
+  const CutResult r = valid_block_cut("two_cylinders.glb", 19);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.45);
 }
 
 TEST_CASE("cut models: cylinder rims as feature curves") {
