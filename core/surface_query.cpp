@@ -169,18 +169,27 @@ SurfacePoint SurfaceQuery::closest_on_triangle(const Vec3& p, int32_t triangle) 
 }
 
 SurfacePoint SurfaceQuery::closest(const Vec3& p) const {
-  SurfacePoint best;
-  best.distance = std::numeric_limits<double>::infinity();
-  if (nodes_.empty()) return best;
+  if (nodes_.empty()) {
+    SurfacePoint none;
+    none.point = none.normal = Vec3::Zero();
+    none.distance = std::numeric_limits<double>::infinity();
+    return none;
+  }
   double best_d2 = std::numeric_limits<double>::infinity();
   int32_t best_tri = -1;
   const auto& verts = surface_->vertices;
-  int32_t stack[128];
+  // Nodes to visit with the squared distance to their box, computed once when pushed.
+  struct Pending {
+    int32_t node;
+    double d2;
+  };
+  Pending stack[128];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, box_distance_squared(nodes_[0].box, p)};
   while (top > 0) {
-    const BvhNode& node = nodes_[stack[--top]];
-    if (box_distance_squared(node.box, p) >= best_d2) continue;
+    const Pending pending = stack[--top];
+    if (pending.d2 >= best_d2) continue;
+    const BvhNode& node = nodes_[pending.node];
     if (node.count > 0) {
       for (int32_t i = node.first; i < node.first + node.count; ++i) {
         const int32_t t = order_[i];
@@ -201,11 +210,11 @@ SurfacePoint SurfaceQuery::closest(const Vec3& p) const {
     const double dr = box_distance_squared(nodes_[r].box, p);
     if (top + 2 > 128) continue;  // depth is O(log n); never reached for int32 sizes
     if (dl < dr) {
-      stack[top++] = r;
-      stack[top++] = l;
+      stack[top++] = {r, dr};
+      stack[top++] = {l, dl};
     } else {
-      stack[top++] = l;
-      stack[top++] = r;
+      stack[top++] = {l, dl};
+      stack[top++] = {r, dr};
     }
   }
   return closest_on_triangle(p, best_tri);
