@@ -38,6 +38,10 @@ target_compile_definitions(hexcut_tests PRIVATE
   HEXCUT_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/regressions"
   HEXCUT_REAL_MODELS_DIR="${CMAKE_SOURCE_DIR}/examples/models/real")
 catch_discover_tests(hexcut_tests)
+# catch_discover_tests reads the names as a CMake list: a ';' or a bracket in one merges it
+# with the names after it into one ctest entry that matches no test case and runs nothing.
+add_test(NAME test_case_names_are_cmake_safe
+  COMMAND sh -c "! '$<TARGET_FILE:hexcut_tests>' --list-test-names-only | grep '[][;]'")
 
 # The command line and VTK interoperability: they run the native hexcut tool.
 if(TARGET hexcut)

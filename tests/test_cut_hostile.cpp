@@ -111,7 +111,7 @@ TEST_CASE("hostile cut: a NaN, infinite, zero or negative memory limit is refuse
   }
 }
 
-TEST_CASE("hostile cut: negative smoothing sweeps and crease angles out of (0, 180]") {
+TEST_CASE("hostile cut: negative smoothing sweeps, and crease angles not in 0 < angle <= 180") {
   CutOptions o = small();
   o.smooth_iterations = -1;
   check_refused({sphere()}, o, "smooth_iterations: must not be negative (got -1)");
@@ -123,7 +123,7 @@ TEST_CASE("hostile cut: negative smoothing sweeps and crease angles out of (0, 1
   }
 }
 
-TEST_CASE("hostile cut: a cutter that misses the box is named; if none meets it, refused") {
+TEST_CASE("hostile cut: a cutter that misses the box is named, and if none meets it, refused") {
   CutOptions o = small();
   o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
   TriSurface far = icosphere(Vec3(3, 0, 0), 0.35, 1);
@@ -270,6 +270,7 @@ TEST_CASE("hostile cut: two closed cutters crossing each other are a union, not 
 TEST_CASE("determinism: the same cut twice writes the same bytes") {
   CutOptions o = small(8);
   o.smooth_iterations = 3;
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};  // the sheet reaches past it
   const auto written = [&](const CutOptions& options) {
     Result<CutResult> r = cut({sphere(), z_sheet(0.1, 0.6, 7)}, options);
     REQUIRE(r.ok());

@@ -278,7 +278,7 @@ TEST_CASE("cutter_io: node transforms compose down the tree (translation, rotati
   CHECK(r.closed);
 }
 
-TEST_CASE("cutter_io: u8, u16 and u32 indices; interleaved positions with a byte stride") {
+TEST_CASE("cutter_io: u8, u16 and u32 indices, interleaved positions with a byte stride") {
   for (int type : {5121, 5123, 5125}) {
     INFO(type);
     check_unit_cube(from_bytes(cube_gltf(json::object(), type).glb(), "cube.glb"));
@@ -366,7 +366,7 @@ TEST_CASE("cutter_io: non-triangle primitives are skipped with a warning") {
   CHECK(has(none.message(), "no triangle meshes in the scene"));
 }
 
-TEST_CASE("cutter_io: .gltf with a data URI; an external .bin beside the file") {
+TEST_CASE("cutter_io: .gltf with a data URI, an external .bin beside the file") {
   GltfBuilder b = cube_gltf();
   check_unit_cube(from_bytes(b.gltf(), "embedded.gltf"));
 
@@ -461,7 +461,7 @@ TEST_CASE("cutter_io: hostile glTF sizes and structures are clean errors") {
   }
 }
 
-TEST_CASE("cutter_io: -0 welds onto 0; degenerate triangles dropped and counted; extra indices") {
+TEST_CASE("cutter_io: -0 welds onto 0, degenerate triangles dropped and counted, extra indices") {
   GltfBuilder b;
   Triangles triangles = cube_triangles();
   triangles.push_back({0, 0, 1});  // repeated vertex
