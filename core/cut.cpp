@@ -188,8 +188,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     SmoothOptions smooth;
     smooth.laplacian_iterations = options.smooth_iterations;
     const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
-    const SmoothStats s = smooth_mesh(fitted.mesh, fitted.constraints, projection.patches(), unions,
-                                      grid.box, smooth, report);
+    const SmoothStats s =
+        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;
   }

@@ -63,12 +63,13 @@ class Fitter {
     find_interfaces(out.constraints);
     release_folded_quads(out.constraints);
     snap_nodes(out);
+    std::sort(beyond_crease_.begin(), beyond_crease_.end());
     spread_curve_nodes(out);
     const int32_t num_cells = static_cast<int32_t>(grid_.num_cells());
     std::vector<int32_t> kept_hexes;  // grid cell ids that stay
     for (int32_t c = 0; c < num_cells; ++c)
       if (code_is_kept(code_[c], options_.keep)) kept_hexes.push_back(c);
-    retreat_from_bad_cells(out.mesh);
+    retreat_from_bad_cells(out.mesh, out.constraints);
     out.removed_hexes = num_cells - static_cast<int64_t>(kept_hexes.size());
     HexMesh& mesh = out.mesh;
     HexMesh grid_mesh;
@@ -154,18 +155,30 @@ class Fitter {
   }
 
   // Where a feature curve turns a corner of the grid's staircase, three nodes of one quad
-  // (or all four) are curve nodes: projected onto the curve the quad would fold flat. The
+  // (or all four) are nodes of that curve: projected onto it the quad would fold flat. The
   // corner node is released from the curve onto the quad's own surface; of four, two
-  // opposite ones are, leaving the curve along the quad's diagonal.
+  // opposite ones are, leaving the curve along the quad's diagonal. On a crease, the corner
+  // node goes onto the other patch instead: the quad's own patch ends at the crease, where the
+  // node would stop, and the quad then folds along its diagonal, as the crease does. (Nodes on
+  // two different curves, as across a strip one cell wide, fold nothing.)
   void release_folded_quads(std::vector<NodeConstraint>& constraints) const {
     for (const InterfaceFace& face : faces_) {
       int32_t quad[4];
       for (int v = 0; v < 4; ++v) quad[v] = cell_node(face.cell[0], kHexFaces[face.local[0]][v]);
-      auto on_curve = [&](int v) { return constraints[quad[v & 3]].num_surfaces >= 2; };
+      // Whether the quad's corners v and w lie on one curve (hold two surfaces in common).
+      auto on_one_curve = [&](int v, int w) {
+        const NodeConstraint &a = constraints[quad[v & 3]], &b = constraints[quad[w & 3]];
+        int shared = 0;
+        for (int i = 0; i < a.num_surfaces; ++i) shared += b.has_surface(a.surfaces[i]);
+        return shared >= 2;
+      };
       for (int v = 0; v < 4; ++v) {
-        if (!(on_curve(v) && on_curve(v + 1) && on_curve(v + 3))) continue;
+        if (!(on_one_curve(v, v + 1) && on_one_curve(v, v + 3))) continue;
         NodeConstraint& c = constraints[quad[v]];
-        const int32_t keep = face_surface_[&face - faces_.data()];
+        const int32_t own = face_surface_[&face - faces_.data()];
+        int32_t keep = own;
+        if (c.num_surfaces == 2 && on_crease_curve(c))
+          keep = c.surfaces[0] == own ? c.surfaces[1] : c.surfaces[0];
         c.num_surfaces = 1;
         c.surfaces = {{keep, -1, -1}};
       }
@@ -176,10 +189,6 @@ class Fitter {
     for (int32_t n = 0; n < out.mesh.num_nodes(); ++n) {
       NodeConstraint& c = out.constraints[n];
       if (!c.on_surface()) continue;
-      // A node on one patch goes to the patch of its cutter nearest to it: projected onto a
-      // farther patch it would pile up on that patch's crease.
-      if (c.num_surfaces == 1)
-        c.surfaces[0] = patch_near(projection_.cutter_of(c.surfaces[0]), out.mesh.node(n));
       Vec3 p = project_to_constraint(out.mesh.node(n), c, surfaces_, grid_.box);
       // On a union of cutters, a point of one cutter inside another is not on the union's
       // boundary (a node released from a folded quad's curve can be such a point, too).
@@ -191,6 +200,11 @@ class Fitter {
         c.num_surfaces = 1;
         p = project_to_constraint(p, c, surfaces_, grid_.box);
       }
+      // Projected from beyond its patch's crease, the node stops on the crease without being
+      // held there: its quads would fold flat against the curve nodes beside it.
+      if (c.num_surfaces == 1 &&
+          projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(out.mesh.node(n))))
+        beyond_crease_.push_back(n);
       out.mesh.set_node(n, p);
       ++out.moved_nodes;
     }
@@ -198,9 +212,14 @@ class Fitter {
 
   // Nodes projected onto a feature curve can bunch up (neighbours projecting to one point):
   // a few sweeps of Laplacian along the curve, over the quad edges that run along it, spread
-  // them out before the buffer layer is placed.
+  // them out before the buffer layer is placed. The same sweeps pull the nodes stopped on a
+  // crease they do not hold into their patch, towards their quad neighbours on it.
   void spread_curve_nodes(FittedMesh& out) const {
-    std::vector<std::pair<int32_t, int32_t>> edges;
+    std::vector<std::pair<int32_t, int32_t>> edges;  // along a curve: both ends move
+    std::vector<std::pair<int32_t, int32_t>> pulls;  // (node beyond a crease, its neighbour)
+    auto beyond_crease = [&](int32_t n) {
+      return std::binary_search(beyond_crease_.begin(), beyond_crease_.end(), n);
+    };
     for (const InterfaceFace& face : faces_)
       for (int v = 0; v < 4; ++v) {
         const int32_t a = cell_node(face.cell[0], kHexFaces[face.local[0]][v]);
@@ -208,9 +227,13 @@ class Fitter {
         const NodeConstraint &ca = out.constraints[a], &cb = out.constraints[b];
         if (ca.num_surfaces >= 2 && ca.within(cb) && cb.within(ca))
           edges.emplace_back(std::min(a, b), std::max(a, b));
+        if (beyond_crease(a) && cb.within(ca)) pulls.emplace_back(a, b);
+        if (beyond_crease(b) && ca.within(cb)) pulls.emplace_back(b, a);
       }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::sort(pulls.begin(), pulls.end());
+    pulls.erase(std::unique(pulls.begin(), pulls.end()), pulls.end());
     std::vector<Vec3> sum(out.mesh.num_nodes());
     std::vector<int32_t> count(out.mesh.num_nodes());
     for (int sweep = 0; sweep < 10; ++sweep) {
@@ -220,6 +243,10 @@ class Fitter {
         if (count[b]++ == 0) sum[b] = Vec3::Zero();
         sum[a] += out.mesh.node(b);
         sum[b] += out.mesh.node(a);
+      }
+      for (const auto& [a, b] : pulls) {
+        if (count[a]++ == 0) sum[a] = Vec3::Zero();
+        sum[a] += out.mesh.node(b);
       }
       for (int32_t n = 0; n < out.mesh.num_nodes(); ++n) {
         const NodeConstraint& c = out.constraints[n];
@@ -234,7 +261,7 @@ class Fitter {
   // next node of the edge. So the moves are made again one node at a time from the grid, each
   // halved while a kept cell around the node would be unacceptable, and dropped after
   // kRetreatHalvings: every kept cell stays acceptable throughout, as the grid's cells are.
-  void retreat_from_bad_cells(HexMesh& mesh) const {
+  void retreat_from_bad_cells(HexMesh& mesh, const std::vector<NodeConstraint>& constraints) const {
     const double min_gap = kMinCornerGap * grid_.spacing().minCoeff();
     std::vector<int32_t> moved;
     std::vector<Vec3> target(mesh.num_nodes());
@@ -250,16 +277,33 @@ class Fitter {
       std::vector<int32_t> cells;
       for (int32_t c : cells_of_node(n))
         if (code_is_kept(code_[c], options_.keep)) cells.push_back(c);
+      // A node on a crease must not invert a cell either: held on the crease, it could not
+      // move back out of the cell to untangle it.
+      std::vector<bool> was_inverted;
+      if (on_crease_curve(constraints[n]))
+        for (int32_t c : cells) was_inverted.push_back(hex_validity(mesh.corners(c)).inverted);
       double way = 1;
       for (int halving = 0; halving <= kRetreatHalvings; ++halving, way /= 2) {
         mesh.set_node(n, start + way * (target[n] - start));
         bool acceptable = true;
-        for (int32_t c : cells)
-          acceptable = acceptable && cell_acceptable(mesh.corners(c), min_gap);
+        for (size_t i = 0; i < cells.size(); ++i) {
+          const HexCorners corners = mesh.corners(cells[i]);
+          acceptable = acceptable && cell_acceptable(corners, min_gap) &&
+                       (was_inverted.empty() || was_inverted[i] || !hex_validity(corners).inverted);
+        }
         if (acceptable) break;
         mesh.set_node(n, start);
       }
     }
+  }
+
+  // Whether the node is held on a crease: on two or three patches of one cutter.
+  bool on_crease_curve(const NodeConstraint& c) const {
+    for (int i = 0; i < c.num_surfaces; ++i)
+      for (int j = i + 1; j < c.num_surfaces; ++j)
+        if (projection_.cutter_of(c.surfaces[i]) == projection_.cutter_of(c.surfaces[j]))
+          return true;
+    return false;
   }
 
   // The grid cells that have `node` as a corner.
@@ -370,7 +414,8 @@ class Fitter {
   std::array<int32_t, 8> corner_offset_;
   UnionBoundary union_;
   std::vector<InterfaceFace> faces_;
-  std::vector<int32_t> face_surface_;  // per interface face: the (first) patch it lies on
+  std::vector<int32_t> face_surface_;   // per interface face: the (first) patch it lies on
+  std::vector<int32_t> beyond_crease_;  // sorted: nodes on one patch projected onto its crease
 };
 
 }  // namespace

@@ -45,10 +45,11 @@ constexpr double kEnergyChange = 1e-4;
 class Smoother {
  public:
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-           const std::vector<SurfaceQuery>& surfaces, const Box& box)
+           const ProjectionSurfaces& projection, const Box& box)
       : mesh_(mesh),
         constraints_(constraints),
-        surfaces_(surfaces),
+        projection_(projection),
+        surfaces_(projection.patches()),
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
         quality_(mesh.num_hexes()),
@@ -155,8 +156,8 @@ class Smoother {
       const double before = current_quality(node);
       ensure_scratch(scratch, node);
       for (double step : {1.0, 0.5}) {
-        const Vec3 p = project_to_constraint(current + step * (target - current),
-                                             constraints_[node], surfaces_, box_);
+        Vec3 p;
+        if (!project(node, current + step * (target - current), p)) continue;
         const double after = local_quality(node, p, scratch.data());
         if (after >= std::min(before, floor)) {
           move(node, p, scratch.data());
@@ -213,7 +214,8 @@ class Smoother {
         Vec3 best_p = position;
         for (const Vec3& d : directions)
           for (double sign : {1.0, -1.0}) {
-            const Vec3 p = project_to_constraint(position + sign * step * d, c, surfaces_, box_);
+            Vec3 p;
+            if (!project(node, position + sign * step * d, p)) continue;
             const double worst = local_quality(node, p, scratch.data(), best_worst);
             if (worst < best_worst) continue;
             const double b = badness(scratch.data());
@@ -286,7 +288,8 @@ class Smoother {
     for (int i = 0; i < m; ++i) s += over_relaxation * step[i] * directions[i];
     if (s.norm() > 0.5 * length) s *= 0.5 * length / s.norm();
     for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
-      const Vec3 p = project_to_constraint(x0 + s, constraints_[node], surfaces_, box_);
+      Vec3 p;
+      if (!project(node, x0 + s, p)) continue;
       const NodeEnergy e = node_energy(mesh_, node_hexes_, node, p, valid ? 0 : delta, false);
       if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
       ensure_scratch(scratch, node);
@@ -320,7 +323,8 @@ class Smoother {
     for (int32_t node : nodes) {
       if (!constraints_[node].on_surface()) continue;
       const Vec3 current = mesh_.node(node);
-      const Vec3 target = project_to_constraint(current, constraints_[node], surfaces_, box_);
+      Vec3 target;
+      if (!project(node, current, target)) continue;
       if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
       ensure_scratch(scratch, node);
@@ -370,6 +374,16 @@ class Smoother {
   }
 
  private:
+  // p: the point of the node's constraint nearest x. False for a node on one patch that would
+  // stop on the patch's crease, which it does not hold: flat against the curve nodes there,
+  // its hexes could be neither kept valid nor untangled.
+  bool project(int32_t node, const Vec3& x, Vec3& p) const {
+    const NodeConstraint& c = constraints_[node];
+    p = project_to_constraint(x, c, surfaces_, box_);
+    return !(projection_.has_creases() && c.num_surfaces == 1 &&
+             projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(x)));
+  }
+
   void ensure_scratch(std::vector<double>& scratch, int32_t node) const {
     const size_t n = static_cast<size_t>(node_hexes_.count(node));
     if (scratch.size() < n) scratch.resize(n);
@@ -415,7 +429,8 @@ class Smoother {
 
   HexMesh& mesh_;
   std::vector<NodeConstraint>& constraints_;
-  const std::vector<SurfaceQuery>& surfaces_;
+  const ProjectionSurfaces& projection_;
+  const std::vector<SurfaceQuery>& surfaces_;  // the patches
   Box box_;
   NodeHexes node_hexes_;
   std::vector<double> quality_;
@@ -425,9 +440,9 @@ class Smoother {
 }  // namespace
 
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
-  Smoother smoother(mesh, constraints, surfaces, box);
+  Smoother smoother(mesh, constraints, projection, box);
   SmoothStats stats;
   const std::vector<int32_t> nodes = smoother.band(options.band_layers);
   stats.band_nodes = static_cast<int64_t>(nodes.size());

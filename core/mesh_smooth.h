@@ -12,6 +12,7 @@
 #include "core/cut.h"
 #include "core/hex_mesh.h"
 #include "core/node_constraint.h"
+#include "core/projection_surfaces.h"
 #include "core/surface_query.h"
 #include "core/union_boundary.h"
 
@@ -37,7 +38,7 @@ struct SmoothStats {
 // `constraints` change where a node that slid inside another cutter of its union is put on
 // the union's boundary (`unions`).
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress);
 
 }  // namespace hexcut

@@ -1,5 +1,7 @@
 #include "core/projection_surfaces.h"
 
+#include <algorithm>
+
 #include "core/tri_surface_components.h"
 
 namespace hexcut {
@@ -11,8 +13,25 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
     std::vector<int32_t> label;
     const int32_t count = crease_patches(cutters[c], crease_degrees, label);
     const int32_t first = static_cast<int32_t>(patch_surfaces_.size());
-    for (TriSurface& patch : split_by_label(cutters[c], label, count)) {
-      patch_surfaces_.push_back(std::move(patch));
+    std::vector<std::vector<int32_t>> source_vertex;
+    std::vector<TriSurface> pieces = split_by_label(cutters[c], label, count, &source_vertex);
+    const std::vector<std::array<int32_t, 2>> rim = boundary_edges(cutters[c]);
+    for (int32_t p = 0; p < count; ++p) {
+      // The patch's own rim less the cutter's: the edges where it meets other patches.
+      std::vector<std::array<int32_t, 2>> creases;
+      std::vector<bool> on_crease(pieces[p].vertices.size(), false);
+      for (const auto& [a, b] : boundary_edges(pieces[p])) {
+        const int32_t u = source_vertex[p][a], v = source_vertex[p][b];
+        if (std::binary_search(rim.begin(), rim.end(),
+                               std::array<int32_t, 2>{std::min(u, v), std::max(u, v)}))
+          continue;
+        creases.push_back({a, b});
+        has_creases_ = true;
+        on_crease[a] = on_crease[b] = true;
+      }
+      crease_edges_.push_back(std::move(creases));
+      crease_vertex_.push_back(std::move(on_crease));
+      patch_surfaces_.push_back(std::move(pieces[p]));
       cutter_of_patch_.push_back(static_cast<int32_t>(c));
     }
     for (int32_t& l : label) l += first;
@@ -21,6 +40,32 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
   // Built last: each query keeps a pointer to its surface, which no longer moves.
   queries_.reserve(patch_surfaces_.size());
   for (const TriSurface& patch : patch_surfaces_) queries_.emplace_back(patch);
+}
+
+bool ProjectionSurfaces::on_crease(int32_t patch, const SurfacePoint& point) const {
+  const std::array<int32_t, 3>& t = patch_surfaces_[patch].triangles[point.triangle];
+  const std::vector<bool>& vertex = crease_vertex_[patch];
+  auto edge = [&](int i, int j) {
+    const std::array<int32_t, 2> e{std::min(t[i], t[j]), std::max(t[i], t[j])};
+    return std::binary_search(crease_edges_[patch].begin(), crease_edges_[patch].end(), e);
+  };
+  switch (point.feature) {
+    case TriFeature::kVertexA:
+      return vertex[t[0]];
+    case TriFeature::kVertexB:
+      return vertex[t[1]];
+    case TriFeature::kVertexC:
+      return vertex[t[2]];
+    case TriFeature::kEdgeAB:
+      return edge(0, 1);
+    case TriFeature::kEdgeBC:
+      return edge(1, 2);
+    case TriFeature::kEdgeCA:
+      return edge(2, 0);
+    case TriFeature::kFace:
+      return false;
+  }
+  return false;
 }
 
 }  // namespace hexcut

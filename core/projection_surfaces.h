@@ -3,6 +3,7 @@
 // corner, exactly as a node on two cutters lies on their intersection curve.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -22,12 +23,21 @@ class ProjectionSurfaces {
     return patch_of_triangle_[cutter][triangle];
   }
   int32_t num_patches() const { return static_cast<int32_t>(queries_.size()); }
+  // Whether a closest point on `patch` lies on one of its creases (on an edge or vertex where
+  // it meets another patch of its cutter, not on the cutter's own rim).
+  bool on_crease(int32_t patch, const SurfacePoint& point) const;
+  bool has_creases() const { return has_creases_; }
 
  private:
   std::vector<TriSurface> patch_surfaces_;
   std::vector<SurfaceQuery> queries_;
   std::vector<int32_t> cutter_of_patch_;
   std::vector<std::vector<int32_t>> patch_of_triangle_;
+  // Per patch: its crease edges (vertex ids of the patch, smaller first, sorted) and whether
+  // each of its vertices lies on a crease.
+  std::vector<std::vector<std::array<int32_t, 2>>> crease_edges_;
+  std::vector<std::vector<bool>> crease_vertex_;
+  bool has_creases_ = false;
 };
 
 }  // namespace hexcut

@@ -85,7 +85,8 @@ bool is_closed_and_oriented(const TriSurface& surface) {
 }
 
 std::vector<TriSurface> split_by_label(const TriSurface& surface, const std::vector<int32_t>& label,
-                                       int32_t num_labels) {
+                                       int32_t num_labels,
+                                       std::vector<std::vector<int32_t>>* source_vertex) {
   // Triangles grouped by label, so one vertex map serves every piece in turn.
   const int32_t num_triangles = static_cast<int32_t>(surface.triangles.size());
   std::vector<int32_t> order(num_triangles);
@@ -93,6 +94,7 @@ std::vector<TriSurface> split_by_label(const TriSurface& surface, const std::vec
   std::stable_sort(order.begin(), order.end(),
                    [&](int32_t a, int32_t b) { return label[a] < label[b]; });
   std::vector<TriSurface> pieces(num_labels);
+  if (source_vertex) source_vertex->assign(num_labels, {});
   std::vector<int32_t> new_index(surface.vertices.size(), -1);
   std::vector<int32_t> touched;
   int32_t current = -1;
@@ -111,6 +113,7 @@ std::vector<TriSurface> split_by_label(const TriSurface& surface, const std::vec
       if (new_index[v] < 0) {
         new_index[v] = static_cast<int32_t>(piece.vertices.size());
         piece.vertices.push_back(surface.vertices[v]);
+        if (source_vertex) (*source_vertex)[p].push_back(v);
         touched.push_back(v);
       }
       tri[s] = new_index[v];

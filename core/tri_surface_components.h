@@ -20,9 +20,11 @@ std::vector<TriSurface> split_components(const TriSurface& surface);
 int32_t crease_patches(const TriSurface& surface, double crease_degrees,
                        std::vector<int32_t>& patch_of_triangle);
 
-// The triangles of each label as a surface of its own (vertices copied per piece).
+// The triangles of each label as a surface of its own (vertices copied per piece). With
+// `source_vertex`, also per piece the index in `surface` of each of its vertices.
 std::vector<TriSurface> split_by_label(const TriSurface& surface, const std::vector<int32_t>& label,
-                                       int32_t num_labels);
+                                       int32_t num_labels,
+                                       std::vector<std::vector<int32_t>>* source_vertex = nullptr);
 
 // The edges used by one triangle only (vertex ids, smaller first): an open surface's rim.
 std::vector<std::array<int32_t, 2>> boundary_edges(const TriSurface& surface);
