@@ -189,7 +189,6 @@ class Smoother {
   bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch) {
     ensure_scratch(scratch, node);
     const int n = node_hexes_.count(node);
-    const NodeConstraint& c = constraints_[node];
     const Vec3 start = mesh_.node(node);
     std::vector<Vec3> directions = free_directions(node, start);
     if (directions.empty()) return false;
@@ -285,9 +284,8 @@ class Smoother {
           for (double sign : {1.0, -1.0})
             for (double b_sign : {1.0, -1.0}) {
               const Vec3 d = sign * step * Vec3::Unit(axis);
-              const Vec3 qa = project_to_constraint(pa + d, constraints_[a], surfaces_, box_);
-              const Vec3 qb =
-                  project_to_constraint(pb + b_sign * d, constraints_[b], surfaces_, box_);
+              Vec3 qa, qb;
+              if (!project(a, pa + d, qa) || !project(b, pb + b_sign * d, qb)) continue;
               double badness;
               const double worst = evaluate(qa, qb, best_worst, badness);
               if (!(worst > best_worst + 1e-12 ||
