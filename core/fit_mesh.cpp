@@ -171,13 +171,29 @@ class Fitter {
         for (int i = 0; i < a.num_surfaces; ++i) shared += b.has_surface(a.surfaces[i]);
         return shared >= 2;
       };
+      bool released[4] = {false, false, false, false};
       for (int v = 0; v < 4; ++v) {
         if (!(on_one_curve(v, v + 1) && on_one_curve(v, v + 3))) continue;
         NodeConstraint& c = constraints[quad[v]];
         const int32_t own = face_surface_[&face - faces_.data()];
         int32_t keep = own;
-        if (c.num_surfaces == 2 && on_crease_curve(c))
+        NodeConstraint& opposite = constraints[quad[(v + 2) & 3]];
+        if (c.num_surfaces == 2 && on_crease_curve(c) && released[(v + 2) & 3] &&
+            (opposite.surfaces[0] == c.surfaces[0] || opposite.surfaces[0] == c.surfaces[1])) {
+          // Two opposite corners: one goes onto each side of the diagonal left on the curve,
+          // each onto the patch nearer to it.
+          const int32_t p = c.surfaces[0], q = c.surfaces[1];
+          auto nearer_q = [&](int w) {
+            const Vec3 x = node_position(quad[w & 3]);
+            return surfaces_[p].closest(x).distance - surfaces_[q].closest(x).distance;
+          };
+          const bool this_onto_q = nearer_q(v) >= nearer_q(v + 2);
+          keep = this_onto_q ? q : p;
+          opposite.surfaces[0] = this_onto_q ? p : q;
+        } else if (c.num_surfaces == 2 && on_crease_curve(c)) {
           keep = c.surfaces[0] == own ? c.surfaces[1] : c.surfaces[0];
+        }
+        released[v] = true;
         c.num_surfaces = 1;
         c.surfaces = {{keep, -1, -1}};
       }
