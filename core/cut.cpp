@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/cell_labels.h"
+#include "core/crease_release.h"
 #include "core/cut_guards.h"
 #include "core/fit_mesh.h"
 #include "core/grid.h"
@@ -192,6 +193,19 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;
+    // Where the mesh could not follow a crease with valid hexes, the nodes around the bad ones
+    // let go of it and the mesh is smoothed once more.
+    if (projection.has_creases()) {
+      const int64_t released =
+          release_creases_near_bad_hexes(fitted.mesh, projection, fitted.constraints);
+      if (released > 0) {
+        result.warnings.push_back(std::to_string(released) +
+                                  " nodes near invalid hexes let go of their crease (the edge is "
+                                  "rounded off there)");
+        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
+        if (cancelled) return Status::error("cancelled");
+      }
+    }
   }
   clock.end("smooth");
 

@@ -164,7 +164,8 @@ class Fitter {
     for (const InterfaceFace& face : faces_) {
       int32_t quad[4];
       for (int v = 0; v < 4; ++v) quad[v] = cell_node(face.cell[0], kHexFaces[face.local[0]][v]);
-      // Whether the quad's corners v and w lie on one curve (hold two surfaces in common).
+      // Whether the quad's corners v and w lie on one curve (hold two surfaces in common). A
+      // corner with its neighbours on two different curves (as at a box's corner) folds nothing.
       auto on_one_curve = [&](int v, int w) {
         const NodeConstraint &a = constraints[quad[v & 3]], &b = constraints[quad[w & 3]];
         int shared = 0;
@@ -173,7 +174,8 @@ class Fitter {
       };
       bool released[4] = {false, false, false, false};
       for (int v = 0; v < 4; ++v) {
-        if (!(on_one_curve(v, v + 1) && on_one_curve(v, v + 3))) continue;
+        if (!(on_one_curve(v, v + 1) && on_one_curve(v, v + 3) && on_one_curve(v + 1, v + 3)))
+          continue;
         NodeConstraint& c = constraints[quad[v]];
         const int32_t own = face_surface_[&face - faces_.data()];
         int32_t keep = own;

@@ -463,13 +463,18 @@ class Smoother {
 
  private:
   // p: the point of the node's constraint nearest x. False for a node on one patch that would
-  // stop on the patch's crease, which it does not hold: flat against the curve nodes there,
-  // its hexes could be neither kept valid nor untangled.
+  // stop on the patch's crease, which it does not hold, and for a node on a crease that would
+  // stop at the crease's end, a corner: flat against the curve nodes there, or on the corner
+  // node, its hexes could be neither kept valid nor untangled.
   bool project(int32_t node, const Vec3& x, Vec3& p) const {
     const NodeConstraint& c = constraints_[node];
     p = project_to_constraint(x, c, surfaces_, box_);
-    return !(projection_.has_creases() && c.num_surfaces == 1 &&
-             projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(x)));
+    if (!projection_.has_creases()) return true;
+    if (c.num_surfaces == 1)
+      return !projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(x));
+    return !(c.num_surfaces == 2 &&
+             projection_.cutter_of(c.surfaces[0]) == projection_.cutter_of(c.surfaces[1]) &&
+             projection_.at_corner(c.surfaces[0], surfaces_[c.surfaces[0]].closest(p)));
   }
 
   void ensure_scratch(std::vector<double>& scratch, int32_t node) const {

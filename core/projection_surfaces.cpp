@@ -16,6 +16,19 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
     std::vector<std::vector<int32_t>> source_vertex;
     std::vector<TriSurface> pieces = split_by_label(cutters[c], label, count, &source_vertex);
     const std::vector<std::array<int32_t, 2>> rim = boundary_edges(cutters[c]);
+    // Per vertex of the cutter: the patches around it, counted up to three.
+    std::vector<std::array<int32_t, 3>> patches_at(cutters[c].vertices.size(), {{-1, -1, -1}});
+    for (size_t t = 0; t < cutters[c].triangles.size(); ++t)
+      for (int32_t v : cutters[c].triangles[t]) {
+        std::array<int32_t, 3>& at = patches_at[v];
+        for (int32_t& slot : at) {
+          if (slot == label[t]) break;
+          if (slot < 0) {
+            slot = label[t];
+            break;
+          }
+        }
+      }
     for (int32_t p = 0; p < count; ++p) {
       // The patch's own rim less the cutter's: the edges where it meets other patches.
       std::vector<std::array<int32_t, 2>> creases;
@@ -29,7 +42,11 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
         has_creases_ = true;
         on_crease[a] = on_crease[b] = true;
       }
+      std::vector<bool> corner(pieces[p].vertices.size(), false);
+      for (size_t v = 0; v < corner.size(); ++v)
+        corner[v] = patches_at[source_vertex[p][v]][2] >= 0;
       crease_edges_.push_back(std::move(creases));
+      corner_vertex_.push_back(std::move(corner));
       crease_vertex_.push_back(std::move(on_crease));
       patch_surfaces_.push_back(std::move(pieces[p]));
       cutter_of_patch_.push_back(static_cast<int32_t>(c));
@@ -40,6 +57,20 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
   // Built last: each query keeps a pointer to its surface, which no longer moves.
   queries_.reserve(patch_surfaces_.size());
   for (const TriSurface& patch : patch_surfaces_) queries_.emplace_back(patch);
+}
+
+bool ProjectionSurfaces::at_corner(int32_t patch, const SurfacePoint& point) const {
+  const std::array<int32_t, 3>& t = patch_surfaces_[patch].triangles[point.triangle];
+  switch (point.feature) {
+    case TriFeature::kVertexA:
+      return corner_vertex_[patch][t[0]];
+    case TriFeature::kVertexB:
+      return corner_vertex_[patch][t[1]];
+    case TriFeature::kVertexC:
+      return corner_vertex_[patch][t[2]];
+    default:
+      return false;
+  }
 }
 
 bool ProjectionSurfaces::on_crease(int32_t patch, const SurfacePoint& point) const {

@@ -27,6 +27,8 @@ class ProjectionSurfaces {
   // it meets another patch of its cutter, not on the cutter's own rim).
   bool on_crease(int32_t patch, const SurfacePoint& point) const;
   bool has_creases() const { return has_creases_; }
+  // Whether a closest point on `patch` is a corner: a vertex where three or more patches meet.
+  bool at_corner(int32_t patch, const SurfacePoint& point) const;
 
  private:
   std::vector<TriSurface> patch_surfaces_;
@@ -37,6 +39,7 @@ class ProjectionSurfaces {
   // each of its vertices lies on a crease.
   std::vector<std::vector<std::array<int32_t, 2>>> crease_edges_;
   std::vector<std::vector<bool>> crease_vertex_;
+  std::vector<std::vector<bool>> corner_vertex_;
   bool has_creases_ = false;
 };
 

@@ -1,0 +1,117 @@
+// Crease capture (--crease-angle) on blocks with sharp edges, meshed inside: the mesh must be
+// valid, keep the block's volume and follow its edges and corners with mesh nodes. Without
+// crease capture the same meshes round the edges off (volume 3.8 % short for the cube).
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "core/cut.h"
+#include "core/mesh_volume.h"
+#include "surface_builders.h"
+
+using namespace hexcut;
+using Approx = Catch::Detail::Approx;
+
+namespace {
+
+// 17 cells across a box of side 1.1 from `lo` (on every axis).
+constexpr double kCellsAcross = 17;
+const double kCell = 1.1 / kCellsAcross;
+
+CutResult cut_inside(const TriSurface& block, double lo) {
+  CutOptions options;
+  options.box = Box{Vec3::Constant(lo), Vec3::Constant(lo + 1.1)};
+  options.cells = static_cast<int64_t>(kCellsAcross);
+  options.keep = Keep::kInside;
+  options.crease_degrees = 35;
+  auto result = cut({block}, options);
+  REQUIRE(result.ok());
+  return std::move(result.value());
+}
+
+// A prism over a polygon (counter-clockwise in x, y; its fan from vertex 0 must lie inside
+// it) between z0 and z1, outward.
+TriSurface prism(const std::vector<Vec3>& polygon, double z0, double z1) {
+  TriSurface s;
+  s.name = "prism";
+  const int32_t n = static_cast<int32_t>(polygon.size());
+  for (const Vec3& p : polygon) s.vertices.emplace_back(p.x(), p.y(), z0);
+  for (const Vec3& p : polygon) s.vertices.emplace_back(p.x(), p.y(), z1);
+  for (int32_t i = 0; i < n; ++i) {
+    const int32_t j = (i + 1) % n;
+    s.triangles.push_back({i, j, n + j});
+    s.triangles.push_back({i, n + j, n + i});
+  }
+  for (int32_t i = 1; i + 1 < n; ++i) {
+    s.triangles.push_back({0, i + 1, i});
+    s.triangles.push_back({n, n + i, n + i + 1});
+  }
+  s.closed = true;
+  return s;
+}
+
+// Largest gap between consecutive mesh nodes on the segment [a, b] (its ends included), in
+// cell sizes; infinity when an end has no node on it.
+double largest_gap_along(const HexMesh& mesh, const Vec3& a, const Vec3& b) {
+  const Vec3 axis = (b - a).normalized();
+  const double length = (b - a).norm(), tolerance = 1e-6 * kCell;
+  std::vector<double> at;
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+    const Vec3 p = mesh.node(n);
+    const double t = (p - a).dot(axis);
+    if (t < -tolerance || t > length + tolerance) continue;
+    if ((p - a - t * axis).norm() <= tolerance) at.push_back(t);
+  }
+  std::sort(at.begin(), at.end());
+  if (at.empty() || at.front() > tolerance || at.back() < length - tolerance) return INFINITY;
+  double gap = 0;
+  for (size_t i = 1; i < at.size(); ++i) gap = std::max(gap, at[i] - at[i - 1]);
+  return gap / kCell;
+}
+
+}  // namespace
+
+TEST_CASE("crease capture: a cube keeps its edges and corners") {
+  // Its faces 0.86 cells past a grid plane. (Shifted so that they lie 0.55 cells past one,
+  // corner nodes are lost and the chains have gaps of up to 1.9 cells: still open.)
+  const CutResult result =
+      cut_inside(test::axis_box(Vec3::Constant(-0.3), Vec3::Constant(0.3)), -0.55);
+  CHECK(result.check.valid());
+  CHECK(mesh_volume(result.mesh) == Approx(0.216).epsilon(0.01));
+  // Each of the 12 edges, corner to corner, is a chain of mesh nodes at most 1.5 cells apart.
+  for (int corner = 0; corner < 8; ++corner)
+    for (int axis = 0; axis < 3; ++axis) {
+      if (corner & (1 << axis)) continue;
+      auto point = [](int c) {
+        return Vec3(c & 1 ? 0.3 : -0.3, c & 2 ? 0.3 : -0.3, c & 4 ? 0.3 : -0.3);
+      };
+      INFO("edge from corner " << corner << " along axis " << axis);
+      CHECK(largest_gap_along(result.mesh, point(corner), point(corner | (1 << axis))) <= 1.5);
+    }
+}
+
+TEST_CASE("crease capture: an L-shaped block keeps its concave edge") {
+  // The concave edge 0.19 cells past a grid plane. (On a mid-cell plane, -0.55, the cells
+  // along it cannot be folded around it: its nodes stay short of it; still open.)
+  const CutResult result = cut_inside(
+      prism({{-0.3, -0.3, 0}, {0.3, -0.3, 0}, {0.3, 0, 0}, {0, 0, 0}, {0, 0.3, 0}, {-0.3, 0.3, 0}},
+            -0.2, 0.2),
+      -0.53);
+  CHECK(result.check.valid());
+  CHECK(mesh_volume(result.mesh) == Approx(0.108).epsilon(0.01));
+  CHECK(largest_gap_along(result.mesh, {0, 0, -0.2}, {0, 0, 0.2}) <= 1.5);
+}
+
+TEST_CASE("crease capture: a cube turned off the grid axes stays valid") {
+  // Rotations by Pythagorean angles (cosines 4/5 and 12/13): no libm in the input.
+  TriSurface cube = test::axis_box(Vec3::Constant(-0.3), Vec3::Constant(0.3));
+  Eigen::Matrix3d about_z, about_x;
+  about_z << 0.8, -0.6, 0, 0.6, 0.8, 0, 0, 0, 1;
+  about_x << 1, 0, 0, 0, 12.0 / 13, -5.0 / 13, 0, 5.0 / 13, 12.0 / 13;
+  for (Vec3& v : cube.vertices) v = about_z * (about_x * v);
+  const CutResult result = cut_inside(cube, -0.55);
+  // Where the edges cross the grid diagonally the fit cannot hold every crease node with valid
+  // hexes; those let go (the edge is rounded there), and the mesh is valid.
+  CHECK(result.check.valid());
+  CHECK(mesh_volume(result.mesh) == Approx(0.216).epsilon(0.01));
+}
