@@ -76,3 +76,20 @@ TEST_CASE("real models: the flange cut with keep inside at 40 cells") {
   CHECK(r.mesh.num_hexes() > 5000);  // 9454 at the time of writing
   CHECK(mesh_volume(r.mesh) == Approx(1.562310365893753e-05).epsilon(0.01));
 }
+
+TEST_CASE("real models: the flange's sharp edges captured at 40 cells") {
+  auto set = load_cutters(kRealModels + "/flange.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.cells = 40;
+  options.keep = Keep::kInside;
+  options.crease_degrees = 35;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  // Valid as fitted: no crease node had to let go of its crease.
+  CHECK(r.check.valid());
+  CHECK(r.warnings.empty());
+  // Rounded off, the edges lose 0.85 % of the volume; captured, it is within 0.3 %.
+  CHECK(mesh_volume(r.mesh) == Approx(1.562310365893753e-05).epsilon(0.003));
+}
