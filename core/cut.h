@@ -26,9 +26,10 @@ struct CutOptions {
   bool buffer = true;              // insert the buffer (pillow) layer on both sides of the surfaces
   int32_t smooth_iterations = 20;  // Laplacian sweeps; 0 turns smoothing off
   // Edges of a cutter whose faces turn by more than this are sharp features (creases) that
-  // mesh edges follow. 180 (the default) keeps none: capturing creases still costs quality at
-  // convex creases (cylinder rims, keep inside, 40 cells: min scaled Jacobian 0.18 with them
-  // at 35 degrees, 0.63 without).
+  // mesh edges follow. 180 (the default) keeps none. Where the mesh cannot follow a crease with
+  // valid hexes, the nodes there let go of it (a warning says how many). At 35 degrees the
+  // flange's edges at 40 cells keep the volume within 0.2 % (0.85 % short without) but its
+  // min scaled Jacobian is 0.32 (0.48 without).
   double crease_degrees = 180.0;
   // A cut whose estimated memory exceeds this is refused before anything is allocated.
   double memory_limit_bytes = 8e9;
