@@ -5,38 +5,32 @@
 
 #include "core/mesh_topology.h"
 #include "core/node_energy.h"
+#include "core/smooth_quality.h"
 #include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
 
-// What the smoother raises: the lower of the scaled Jacobian and the shape of a hex (the
-// scaled Jacobian alone lets hexes flatten into slabs with right angles), cubed where it is
-// positive: shape^3 needs no cube root, whose last bit differs between libms, and cubing keeps
-// the order. Negative when some frame is inverted, so raising it also untangles.
 double cube(double x) { return x * x * x; }
 
-double element_quality(const HexCorners& p) {
-  double worst_sj = INFINITY;
-  double worst_shape_cubed = INFINITY;  // shape^3 = 27 alpha^2 / (|a|^2+|b|^2+|c|^2)^3
+// A hex's quality and the values of its corner frames (see core/smooth_quality.h).
+struct HexFrames {
+  double quality;
+  double corner[8];
+};
+
+HexFrames hex_frames(const HexCorners& p) {
+  HexFrames f;
+  double worst = centre_quality(p);
   for (int k = 0; k < 8; ++k) {
-    const Vec3 a = p[kHexCornerNeighbors[k][0]] - p[k];
-    const Vec3 b = p[kHexCornerNeighbors[k][1]] - p[k];
-    const Vec3 c = p[kHexCornerNeighbors[k][2]] - p[k];
-    const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
-    const double alpha = a.dot(b.cross(c));
-    const double length = std::sqrt(la * lb * lc);
-    if (!(length > 0)) return -1;  // degenerate: a zero-length edge
-    worst_sj = std::min(worst_sj, alpha / length);
-    const double sum = la + lb + lc;
-    worst_shape_cubed = std::min(worst_shape_cubed, 27 * alpha * alpha / (sum * sum * sum));
+    f.corner[k] = corner_quality(p, k);
+    worst = std::min(worst, f.corner[k]);
   }
-  const auto [x1, x2, x3] = hex_principal_axes(p);
-  const double length = std::sqrt(x1.squaredNorm() * x2.squaredNorm() * x3.squaredNorm());
-  if (!(length > 0)) return -1;
-  worst_sj = std::min(worst_sj, x1.dot(x2.cross(x3)) / length);
-  return worst_sj <= 0 ? worst_sj : std::min(worst_sj * worst_sj * worst_sj, worst_shape_cubed);
+  f.quality = hex_quality_of(worst);
+  return f;
 }
+
+double element_quality(const HexCorners& p) { return hex_frames(p).quality; }
 
 // A smooth stand-in for the worst quality of a few hexes, so that a search does not stall
 // where two hexes are equally bad: the sum over the hexes of 1/(1+q)^8 (q >= -1).
@@ -52,121 +46,141 @@ constexpr double kEnergyChange = 1e-4;
 class Smoother {
  public:
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-           const ProjectionSurfaces& projection, const Box& box)
+           const ProjectionSurfaces& projection, const Box& box, int32_t band_layers)
       : mesh_(mesh),
         constraints_(constraints),
         projection_(projection),
         surfaces_(projection.patches()),
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
-        quality_(mesh.num_hexes()),
+        nodes_(band(band_layers)),
+        slot_(mesh.num_hexes(), -1),
         last_step_(mesh.num_nodes(), 0) {
-    for (int32_t h = 0; h < mesh.num_hexes(); ++h) quality_[h] = element_quality(mesh.corners(h));
-  }
-
-  // Movable nodes within `layers` hex layers of the surface nodes.
-  std::vector<int32_t> band(int32_t layers) const {
-    std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
-      if (constraints_[n].on_surface()) {
-        depth[n] = 0;
-        frontier.push_back(n);
+    // Only the hexes around the band nodes are ever evaluated.
+    for (int32_t node : nodes_)
+      for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h) {
+        if (slot_[*h] >= 0) continue;
+        slot_[*h] = static_cast<int32_t>(frames_.size());
+        frames_.push_back(hex_frames(mesh.corners(*h)));
       }
-    for (int32_t layer = 1; layer <= layers; ++layer) {
-      std::vector<int32_t> next;
-      for (int32_t n : frontier)
-        for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
-          for (int k = 0; k < 8; ++k) {
-            const int32_t m = mesh_.hex(node_hexes_.hexes[i])[k];
-            if (depth[m] >= 0) continue;
-            depth[m] = layer;
-            next.push_back(m);
-          }
-      frontier.swap(next);
-    }
-    std::vector<int32_t> nodes;
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
-      if (depth[n] >= 0 && !constraints_[n].is_fixed()) nodes.push_back(n);
-    return nodes;
+    find_laplacian_neighbours();
   }
 
-  // Worst quality of the hexes around `node` if it stood at `p` (cached quality at its
-  // current position when `p` is its position).
-  // Stops early, returning a value below `give_up`, once a hex is worse than it (the caller
-  // rejects such a position anyway).
-  double local_quality(int32_t node, const Vec3& p, double* scratch,
-                       double give_up = -INFINITY) const {
+  // The movable nodes.
+  const std::vector<int32_t>& nodes() const { return nodes_; }
+
+  // Exact values for the frames that the Laplacian left at its floor.
+  void refresh_frames() {
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
+      if (slot_[h] >= 0) frames_[slot_[h]] = hex_frames(mesh_.corners(h));
+  }
+
+  // Copies the node's hexes for local_quality and node_energy, which evaluate them with the
+  // node at many trial positions; sizes `scratch` for them.
+  void load_star(int32_t node, std::vector<double>& scratch) {
+    star_.load(mesh_, node_hexes_, node);
+    kept_.clear();
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+      // The frames at the four corners the node does not enter keep their values.
+      const HexFrames& f = frames_[slot_[node_hexes_.hexes[i]]];
+      const int changed = frames_with_corner(star_.hexes[i - node_hexes_.offsets[node]].corner);
+      double kept = INFINITY;
+      for (int j = 0; j < 8; ++j)
+        if (!(changed & (1 << j))) kept = std::min(kept, f.corner[j]);
+      kept_.push_back(kept);
+    }
+    ensure_scratch(scratch, node);
+  }
+
+  // Worst quality of the hexes around the node of load_star() if it stood at `p`; keeps in
+  // `scratch`, per hex of the node, kScratch values for move(): the hex's quality, then the
+  // values of the frames at the node's corner and at its three edge neighbours.
+  // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
+  // rejects such a position anyway). With a bound, frames certainly above it take its value.
+  double local_quality(const Vec3& p, double* scratch, double give_up = -INFINITY,
+                       const QualityBound* bound = nullptr) const {
     double worst = INFINITY;
-    int slot = 0;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i, ++slot) {
-      const int32_t h = node_hexes_.hexes[i];
-      HexCorners corners = mesh_.corners(h);
-      for (int k = 0; k < 8; ++k)
-        if (mesh_.hex(h)[k] == node) corners[k] = p;
-      const double q = element_quality(corners);
-      if (scratch) scratch[slot] = q;
-      worst = std::min(worst, q);
+    for (size_t i = 0; i < star_.hexes.size(); ++i) {
+      const int k = star_.hexes[i].corner;
+      HexCorners corners = star_.hexes[i].corners;
+      corners[k] = p;
+      double* out = scratch + kScratch * i;
+      // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a
+      // frame is degenerate).
+      out[1] = corner_quality(corners, k, bound);
+      if (std::max(out[1], -1.0) < give_up) return out[1];
+      double hex_worst = out[1];
+      for (int e = 0; e < 3; ++e) {
+        out[2 + e] = corner_quality(corners, kHexCornerNeighbors[k][e], bound);
+        if (std::max(out[2 + e], -1.0) < give_up) return out[2 + e];
+        hex_worst = std::min(hex_worst, out[2 + e]);
+      }
+      hex_worst = std::min(hex_worst, centre_quality(corners, bound));
+      out[0] = hex_quality_of(std::min(hex_worst, kept_[i]));
+      worst = std::min(worst, out[0]);
       if (worst < give_up) break;
     }
     return worst;
   }
 
+  // What local_quality would leave in `scratch` for the node where it stands: the kept values.
+  void current_scratch(int32_t node, double* scratch) const {
+    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+      const int32_t h = node_hexes_.hexes[i];
+      const int k = local_corner(mesh_.hex(h), node);
+      const HexFrames& f = frames_[slot_[h]];
+      double* out = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      out[0] = f.quality;
+      out[1] = f.corner[k];
+      for (int e = 0; e < 3; ++e) out[2 + e] = f.corner[kHexCornerNeighbors[k][e]];
+    }
+  }
+
   double current_quality(int32_t node) const {
     double worst = INFINITY;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i)
-      worst = std::min(worst, quality_[node_hexes_.hexes[i]]);
+      worst = std::min(worst, frames_[slot_[node_hexes_.hexes[i]]].quality);
     return worst;
   }
 
-  void move(int32_t node, const Vec3& p, const double* hex_quality) {
+  // Moves the node to `p`, with the frame values that local_quality left in `scratch` there.
+  void move(int32_t node, const Vec3& p, const double* scratch) {
     mesh_.set_node(node, p);
-    int slot = 0;
-    for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i, ++slot)
-      quality_[node_hexes_.hexes[i]] = hex_quality[slot];
-  }
-
-  // Average of the hex-edge neighbours that share every constraint of the node: surface
-  // neighbours for a surface node, curve neighbours for a curve node, all for a free node.
-  bool laplacian_target(int32_t node, Vec3& target) const {
-    // Distinct neighbours: an edge shared by several hexes counts once.
-    int32_t neighbours[64];
-    int count = 0;
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
-      const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
-      const int local = local_corner(hex, node);
-      for (int e = 0; e < 3 && count < 64; ++e) {
-        const int32_t m = hex[kHexCornerNeighbors[local][e]];
-        if (!constraints_[m].within(constraints_[node])) continue;
-        if (std::find(neighbours, neighbours + count, m) == neighbours + count)
-          neighbours[count++] = m;
-      }
+      const int32_t h = node_hexes_.hexes[i];
+      const int k = local_corner(mesh_.hex(h), node);
+      const double* in = scratch + kScratch * (i - node_hexes_.offsets[node]);
+      HexFrames& f = frames_[slot_[h]];
+      f.quality = in[0];
+      f.corner[k] = in[1];
+      for (int e = 0; e < 3; ++e) f.corner[kHexCornerNeighbors[k][e]] = in[2 + e];
     }
-    // A curve node with one curve neighbour would slide onto it.
-    if (count == 0 || (count < 2 && constraints_[node].constrained_dimensions() > 0)) return false;
-    Vec3 sum = Vec3::Zero();
-    for (int i = 0; i < count; ++i) sum += mesh_.node(neighbours[i]);
-    target = sum / count;
-    return true;
   }
 
   // One sweep over the nodes marked active; marks for the next sweep the neighbourhoods of the
-  // nodes that moved (the rest of the band has converged and is not visited again).
-  void laplacian_sweep(const std::vector<int32_t>& nodes, double floor,
-                       std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
+  // nodes that moved (the rest of the band has converged and is not visited again). Each node
+  // moves towards the average of its Laplacian neighbours, unless a hex would fall below both
+  // the floor and where it was. Qualities are only compared with values at most the floor:
+  // frames certainly above it keep the floor as their value (refresh_frames() afterwards).
+  void laplacian_sweep(const QualityBound& floor, std::vector<uint8_t>& active,
+                       std::vector<uint8_t>& next_active) {
     std::vector<double> scratch(64);
-    for (int32_t node : nodes) {
-      if (!active[node]) continue;
-      Vec3 target;
-      if (!laplacian_target(node, target)) continue;
+    for (size_t b = 0; b < nodes_.size(); ++b) {
+      const int32_t node = nodes_[b];
+      const int32_t first = laplacian_offsets_[b], count = laplacian_offsets_[b + 1] - first;
+      if (!active[node] || count == 0) continue;
+      Vec3 sum = Vec3::Zero();
+      for (int32_t i = 0; i < count; ++i) sum += mesh_.node(laplacian_neighbours_[first + i]);
+      const Vec3 target = sum / count;
       const Vec3 current = mesh_.node(node);
       if ((target - current).squaredNorm() < 1e-10 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
-      ensure_scratch(scratch, node);
+      load_star(node, scratch);
       for (double step : {1.0, 0.5}) {
         Vec3 p;
         if (!project(node, current + step * (target - current), p)) continue;
-        const double after = local_quality(node, p, scratch.data());
-        if (after >= std::min(before, floor)) {
+        const double lowest = std::min(before, floor.value);
+        if (local_quality(p, scratch.data(), lowest, &floor) >= lowest) {
           move(node, p, scratch.data());
           mark_neighbourhood(node, next_active);
           break;
@@ -185,29 +199,34 @@ class Smoother {
   int32_t num_nodes() const { return mesh_.num_nodes(); }
 
   // Compass search on the node's free directions for the move that raises the worst scaled
-  // Jacobian of its hexes the most.
-  bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch) {
-    ensure_scratch(scratch, node);
+  // Jacobian of its hexes the most. `scratch` and `best_scratch` take local_quality's values
+  // of the trial position and of the best one.
+  bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
+                     std::vector<double>& best_scratch) {
     const int n = node_hexes_.count(node);
     const Vec3 start = mesh_.node(node);
-    std::vector<Vec3> directions = free_directions(node, start);
+    const Directions directions = free_directions(node, start);
     if (directions.empty()) return false;
+    load_star(node, scratch);
+    ensure_scratch(best_scratch, node);
     // A node searched before starts at twice its last successful step: it is near its
     // optimum, and the coarse levels would be evaluated in vain.
     const double max_step = 0.25 * mean_edge_length(node), min_step = max_step / 32;
     double step = last_step_[node] > 0 ? std::min(max_step, 2.0 * last_step_[node]) : max_step;
     double last_success = min_step;
-    auto badness = [n](const double* q) {
+    // Of the hex qualities that local_quality left in the scratch.
+    auto badness = [n](const double* scratch) {
       double sum = 0;
-      for (int i = 0; i < n; ++i) sum += hex_badness(q[i]);
+      for (int i = 0; i < n; ++i) sum += hex_badness(scratch[kScratch * i]);
       return sum;
     };
     double best_worst = current_quality(node);
-    local_quality(node, start, scratch.data());
+    current_scratch(node, scratch.data());
     double best = badness(scratch.data());
     const double initial = best, initial_worst = best_worst;
     Vec3 position = start;
-    std::vector<double> best_scratch(scratch.begin(), scratch.end());
+    const size_t used = static_cast<size_t>(kScratch * n);
+    std::copy_n(scratch.data(), used, best_scratch.data());
     for (; step >= min_step; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
@@ -217,7 +236,7 @@ class Smoother {
           for (double sign : {1.0, -1.0}) {
             Vec3 p;
             if (!project(node, position + sign * step * d, p)) continue;
-            const double worst = local_quality(node, p, scratch.data(), best_worst);
+            const double worst = local_quality(p, scratch.data(), best_worst);
             if (worst < best_worst) continue;
             const double b = badness(scratch.data());
             // Raise the worst hex first; where it cannot rise, improve the rest without
@@ -228,7 +247,7 @@ class Smoother {
               best_worst = worst;
               best_p = p;
               last_success = step;
-              best_scratch = scratch;
+              std::copy_n(scratch.data(), used, best_scratch.data());
               improved = true;
             }
           }
@@ -302,7 +321,7 @@ class Smoother {
     if (!moved) return false;
     mesh_.set_node(a, pa);
     mesh_.set_node(b, pb);
-    for (int32_t h : hexes) quality_[h] = element_quality(mesh_.corners(h));
+    for (int32_t h : hexes) frames_[slot_[h]] = hex_frames(mesh_.corners(h));
     return true;
   }
 
@@ -312,8 +331,9 @@ class Smoother {
     std::vector<uint8_t> movable(mesh_.num_nodes(), 0);
     for (int32_t n : nodes) movable[n] = 1;
     std::vector<std::pair<int32_t, int32_t>> edges;
+    // A hex away from the band has no edge of two movable nodes.
     for (int32_t h = 0; h < mesh_.num_hexes(); ++h) {
-      if (quality_[h] >= target) continue;
+      if (slot_[h] < 0 || frames_[slot_[h]].quality >= target) continue;
       const int32_t* hex = mesh_.hex(h);
       for (const auto& e : kHexEdges) {
         const int32_t a = hex[e[0]], b = hex[e[1]];
@@ -335,18 +355,18 @@ class Smoother {
   // Returns how much the energy fell (infinity while untangling; 0 when it stayed).
   double newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch) {
     const Vec3 x0 = mesh_.node(node);
-    const std::vector<Vec3> directions = free_directions(node, x0);
+    const Directions directions = free_directions(node, x0);
     if (directions.empty()) return 0;
     const double length = mean_edge_length(node);
-    const NodeEnergy plain = node_energy(mesh_, node_hexes_, node, x0, 0, true);
+    load_star(node, scratch);
+    const NodeEnergy plain = node_energy(star_, x0, 0, true);
     const bool valid = plain.min_det > 0;
     // The regularisation of Escobar et al.: delta^2 = eps (eps - min det) below eps.
     const double epsilon = 1e-3 * length * length * length;
     const double delta =
         plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
-    const NodeEnergy start =
-        delta > 0 ? node_energy(mesh_, node_hexes_, node, x0, delta, true) : plain;
-    const int m = static_cast<int>(directions.size());
+    const NodeEnergy start = delta > 0 ? node_energy(star_, x0, delta, true) : plain;
+    const int m = directions.size();
     double gradient[3], hessian[3][3], step[3];
     double gradient_norm = 0;
     for (int i = 0; i < m; ++i) {
@@ -360,9 +380,7 @@ class Smoother {
     Vec3 hessian_columns[3];
     for (int j = 0; j < m; ++j)
       hessian_columns[j] =
-          (node_energy(mesh_, node_hexes_, node, x0 + h * directions[j], delta, true).gradient -
-           start.gradient) /
-          h;
+          (node_energy(star_, x0 + h * directions[j], delta, true).gradient - start.gradient) / h;
     for (int i = 0; i < m; ++i)
       for (int j = 0; j < m; ++j)
         hessian[i][j] =
@@ -378,13 +396,12 @@ class Smoother {
     for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
       Vec3 p;
       if (!project(node, x0 + s, p)) continue;
-      const NodeEnergy e = node_energy(mesh_, node_hexes_, node, p, valid ? 0 : delta, false);
+      const NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, false);
       if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
-      ensure_scratch(scratch, node);
       // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
       // the worst hex must not get worse.
-      if (local_quality(node, p, scratch.data()) < (valid ? -INFINITY : current_quality(node)))
-        continue;
+      const double lowest = valid ? -INFINITY : current_quality(node);
+      if (local_quality(p, scratch.data(), lowest) < lowest) continue;
       move(node, p, scratch.data());
       return valid ? plain.value - e.value : INFINITY;
     }
@@ -415,10 +432,11 @@ class Smoother {
       if (!project(node, current, target)) continue;
       if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
-      ensure_scratch(scratch, node);
+      load_star(node, scratch);
       for (double way = 1; way >= 0.125; way *= 0.5) {
         const Vec3 p = current + way * (target - current);
-        if (local_quality(node, p, scratch.data()) < std::min(before, floor)) continue;
+        const double lowest = std::min(before, floor);
+        if (local_quality(p, scratch.data(), lowest) < lowest) continue;
         move(node, p, scratch.data());
         break;
       }
@@ -434,8 +452,8 @@ class Smoother {
       NodeConstraint c = constraints_[node];
       Vec3 p = mesh_.node(node);
       if (!unions.move_onto_boundary(c, p, box_)) continue;
-      ensure_scratch(scratch, node);
-      if (!(local_quality(node, p, scratch.data()) > 0)) continue;
+      load_star(node, scratch);
+      if (!(local_quality(p, scratch.data()) > 0)) continue;
       constraints_[node] = c;
       move(node, p, scratch.data());
     }
@@ -445,11 +463,11 @@ class Smoother {
   // moved for the next pass (a node whose hexes did not change would search in vain again).
   int64_t optimise(const std::vector<int32_t>& nodes, double target, bool soft,
                    std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
-    std::vector<double> scratch(64);
+    std::vector<double> scratch(64), best_scratch(64);
     int64_t count = 0;
     for (int32_t node : nodes) {
       if (!active[node] || current_quality(node) >= target) continue;
-      if (!optimise_node(node, soft, scratch)) continue;
+      if (!optimise_node(node, soft, scratch, best_scratch)) continue;
       ++count;
       mark_neighbourhood(node, next_active);
     }
@@ -477,8 +495,74 @@ class Smoother {
              projection_.at_corner(c.surfaces[0], surfaces_[c.surfaces[0]].closest(p)));
   }
 
+  static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
+
+  // A few directions, without allocating (free_directions is called for every node visit).
+  struct Directions {
+    Vec3 v[6];  // 3 plane and 3 surface normals at most
+    int count = 0;
+    void add(const Vec3& d) { v[count++] = d; }
+    const Vec3* begin() const { return v; }
+    const Vec3* end() const { return v + count; }
+    int size() const { return count; }
+    bool empty() const { return count == 0; }
+    const Vec3& operator[](int i) const { return v[i]; }
+  };
+
+  // Per band node, its hex-edge neighbours that share every constraint of the node: surface
+  // neighbours for a surface node, curve neighbours for a curve node, all for a free node;
+  // none where the Laplacian must not move it.
+  void find_laplacian_neighbours() {
+    laplacian_offsets_.push_back(0);
+    for (int32_t node : nodes_) {
+      // Distinct neighbours: an edge shared by several hexes counts once.
+      int32_t neighbours[64];
+      int count = 0;
+      for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
+        const int32_t* hex = mesh_.hex(node_hexes_.hexes[i]);
+        const int local = local_corner(hex, node);
+        for (int e = 0; e < 3 && count < 64; ++e) {
+          const int32_t m = hex[kHexCornerNeighbors[local][e]];
+          if (!constraints_[m].within(constraints_[node])) continue;
+          if (std::find(neighbours, neighbours + count, m) == neighbours + count)
+            neighbours[count++] = m;
+        }
+      }
+      // A curve node with one curve neighbour would slide onto it.
+      if (count >= 2 || (count == 1 && constraints_[node].constrained_dimensions() == 0))
+        laplacian_neighbours_.insert(laplacian_neighbours_.end(), neighbours, neighbours + count);
+      laplacian_offsets_.push_back(static_cast<int32_t>(laplacian_neighbours_.size()));
+    }
+  }
+
+  // Movable nodes within `layers` hex layers of the surface nodes.
+  std::vector<int32_t> band(int32_t layers) const {
+    std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+      if (constraints_[n].on_surface()) {
+        depth[n] = 0;
+        frontier.push_back(n);
+      }
+    for (int32_t layer = 1; layer <= layers; ++layer) {
+      std::vector<int32_t> next;
+      for (int32_t n : frontier)
+        for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
+          for (int k = 0; k < 8; ++k) {
+            const int32_t m = mesh_.hex(node_hexes_.hexes[i])[k];
+            if (depth[m] >= 0) continue;
+            depth[m] = layer;
+            next.push_back(m);
+          }
+      frontier.swap(next);
+    }
+    std::vector<int32_t> nodes;
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+      if (depth[n] >= 0 && !constraints_[n].is_fixed()) nodes.push_back(n);
+    return nodes;
+  }
+
   void ensure_scratch(std::vector<double>& scratch, int32_t node) const {
-    const size_t n = static_cast<size_t>(node_hexes_.count(node));
+    const size_t n = static_cast<size_t>(kScratch * node_hexes_.count(node));
     if (scratch.size() < n) scratch.resize(n);
   }
 
@@ -497,25 +581,23 @@ class Smoother {
   }
 
   // Orthonormal directions in which the node may move (tangent to its surfaces and planes).
-  std::vector<Vec3> free_directions(int32_t node, const Vec3& p) const {
+  Directions free_directions(int32_t node, const Vec3& p) const {
     const NodeConstraint& c = constraints_[node];
-    std::vector<Vec3> normals;
-    for (int axis = 0; axis < 3; ++axis)
-      if (c.planes & (3 << (2 * axis))) normals.push_back(Vec3::Unit(axis));
-    for (int s = 0; s < c.num_surfaces; ++s)
-      normals.push_back(surfaces_[c.surfaces[s]].closest(p).normal);
-    std::vector<Vec3> basis;
-    for (const Vec3& n : normals) {
+    Directions basis;  // of the normals of its planes and surfaces
+    auto add_normal = [&basis](const Vec3& n) {
       Vec3 u = n;
       for (const Vec3& b : basis) u -= u.dot(b) * b;
-      if (u.norm() > 1e-6) basis.push_back(u.normalized());
-    }
-    std::vector<Vec3> free;
+      if (u.norm() > 1e-6) basis.add(u.normalized());
+    };
+    for (int axis = 0; axis < 3; ++axis)
+      if (c.planes & (3 << (2 * axis))) add_normal(Vec3::Unit(axis));
+    for (int s = 0; s < c.num_surfaces; ++s) add_normal(surfaces_[c.surfaces[s]].closest(p).normal);
+    Directions free;
     for (int axis = 0; axis < 3 && basis.size() + free.size() < 3; ++axis) {
       Vec3 u = Vec3::Unit(axis);
       for (const Vec3& b : basis) u -= u.dot(b) * b;
       for (const Vec3& f : free) u -= u.dot(f) * f;
-      if (u.norm() > 1e-3) free.push_back(u.normalized());
+      if (u.norm() > 1e-3) free.add(u.normalized());
     }
     return free;
   }
@@ -526,7 +608,12 @@ class Smoother {
   const std::vector<SurfaceQuery>& surfaces_;  // the patches
   Box box_;
   NodeHexes node_hexes_;
-  std::vector<double> quality_;
+  std::vector<int32_t> nodes_;
+  std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
+  std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
+  std::vector<HexFrames> frames_;
+  NodeStar star_;                 // the hexes of the node being moved, see load_star
+  std::vector<double> kept_;      // per hex of star_: its least value of the frames kept
   std::vector<float> last_step_;  // per node: the compass step of its last improvement
 };
 
@@ -535,9 +622,9 @@ class Smoother {
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
-  Smoother smoother(mesh, constraints, projection, box);
+  Smoother smoother(mesh, constraints, projection, box, options.band_layers);
   SmoothStats stats;
-  const std::vector<int32_t> nodes = smoother.band(options.band_layers);
+  const std::vector<int32_t>& nodes = smoother.nodes();
   stats.band_nodes = static_cast<int64_t>(nodes.size());
   const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes +
                     options.edge_passes;
@@ -548,11 +635,13 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
     active.swap(next_active);
     std::fill(next_active.begin(), next_active.end(), 0);
   };
+  const QualityBound laplacian_floor(options.laplacian_floor);
   for (int i = 0; i < options.laplacian_iterations; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    smoother.laplacian_sweep(nodes, cube(options.laplacian_floor), active, next_active);
+    smoother.laplacian_sweep(laplacian_floor, active, next_active);
     start_next_sweep();
   }
+  smoother.refresh_frames();
   // Newton sweeps on the frame energy untangle what the Laplacian left inverted and even out
   // the poor hexes everywhere at once, also around the nodes put back on the union's boundary
   // (before and after them).
