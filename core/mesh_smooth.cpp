@@ -46,10 +46,11 @@ constexpr double kEnergyChange = 1e-4;
 class Smoother {
  public:
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-           const std::vector<SurfaceQuery>& surfaces, const Box& box, int32_t band_layers)
+           const ProjectionSurfaces& projection, const Box& box, int32_t band_layers)
       : mesh_(mesh),
         constraints_(constraints),
-        surfaces_(surfaces),
+        projection_(projection),
+        surfaces_(projection.patches()),
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
         nodes_(band(band_layers)),
@@ -176,8 +177,8 @@ class Smoother {
       const double before = current_quality(node);
       load_star(node, scratch);
       for (double step : {1.0, 0.5}) {
-        const Vec3 p = project_to_constraint(current + step * (target - current),
-                                             constraints_[node], surfaces_, box_);
+        Vec3 p;
+        if (!project(node, current + step * (target - current), p)) continue;
         const double lowest = std::min(before, floor.value);
         if (local_quality(p, scratch.data(), lowest, &floor) >= lowest) {
           move(node, p, scratch.data());
@@ -203,7 +204,6 @@ class Smoother {
   bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
                      std::vector<double>& best_scratch) {
     const int n = node_hexes_.count(node);
-    const NodeConstraint& c = constraints_[node];
     const Vec3 start = mesh_.node(node);
     const Directions directions = free_directions(node, start);
     if (directions.empty()) return false;
@@ -234,7 +234,8 @@ class Smoother {
         Vec3 best_p = position;
         for (const Vec3& d : directions)
           for (double sign : {1.0, -1.0}) {
-            const Vec3 p = project_to_constraint(position + sign * step * d, c, surfaces_, box_);
+            Vec3 p;
+            if (!project(node, position + sign * step * d, p)) continue;
             const double worst = local_quality(p, scratch.data(), best_worst);
             if (worst < best_worst) continue;
             const double b = badness(scratch.data());
@@ -302,9 +303,8 @@ class Smoother {
           for (double sign : {1.0, -1.0})
             for (double b_sign : {1.0, -1.0}) {
               const Vec3 d = sign * step * Vec3::Unit(axis);
-              const Vec3 qa = project_to_constraint(pa + d, constraints_[a], surfaces_, box_);
-              const Vec3 qb =
-                  project_to_constraint(pb + b_sign * d, constraints_[b], surfaces_, box_);
+              Vec3 qa, qb;
+              if (!project(a, pa + d, qa) || !project(b, pb + b_sign * d, qb)) continue;
               double badness;
               const double worst = evaluate(qa, qb, best_worst, badness);
               if (!(worst > best_worst + 1e-12 ||
@@ -394,7 +394,8 @@ class Smoother {
     for (int i = 0; i < m; ++i) s += over_relaxation * step[i] * directions[i];
     if (s.norm() > 0.5 * length) s *= 0.5 * length / s.norm();
     for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
-      const Vec3 p = project_to_constraint(x0 + s, constraints_[node], surfaces_, box_);
+      Vec3 p;
+      if (!project(node, x0 + s, p)) continue;
       const NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, false);
       if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
       // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
@@ -427,7 +428,8 @@ class Smoother {
     for (int32_t node : nodes) {
       if (!constraints_[node].on_surface()) continue;
       const Vec3 current = mesh_.node(node);
-      const Vec3 target = project_to_constraint(current, constraints_[node], surfaces_, box_);
+      Vec3 target;
+      if (!project(node, current, target)) continue;
       if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
       const double before = current_quality(node);
       load_star(node, scratch);
@@ -478,6 +480,21 @@ class Smoother {
   }
 
  private:
+  // p: the point of the node's constraint nearest x. False for a node on one patch that would
+  // stop on the patch's crease, which it does not hold, and for a node on a crease that would
+  // stop at the crease's end, a corner: flat against the curve nodes there, or on the corner
+  // node, its hexes could be neither kept valid nor untangled.
+  bool project(int32_t node, const Vec3& x, Vec3& p) const {
+    const NodeConstraint& c = constraints_[node];
+    p = project_to_constraint(x, c, surfaces_, box_);
+    if (!projection_.has_creases()) return true;
+    if (c.num_surfaces == 1)
+      return !projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(x));
+    return !(c.num_surfaces == 2 &&
+             projection_.cutter_of(c.surfaces[0]) == projection_.cutter_of(c.surfaces[1]) &&
+             projection_.at_corner(c.surfaces[0], surfaces_[c.surfaces[0]].closest(p)));
+  }
+
   static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
 
   // A few directions, without allocating (free_directions is called for every node visit).
@@ -587,7 +604,8 @@ class Smoother {
 
   HexMesh& mesh_;
   std::vector<NodeConstraint>& constraints_;
-  const std::vector<SurfaceQuery>& surfaces_;
+  const ProjectionSurfaces& projection_;
+  const std::vector<SurfaceQuery>& surfaces_;  // the patches
   Box box_;
   NodeHexes node_hexes_;
   std::vector<int32_t> nodes_;
@@ -602,9 +620,9 @@ class Smoother {
 }  // namespace
 
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                        const std::vector<SurfaceQuery>& surfaces, const UnionBoundary& unions,
+                        const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
-  Smoother smoother(mesh, constraints, surfaces, box, options.band_layers);
+  Smoother smoother(mesh, constraints, projection, box, options.band_layers);
   SmoothStats stats;
   const std::vector<int32_t>& nodes = smoother.nodes();
   stats.band_nodes = static_cast<int64_t>(nodes.size());
