@@ -108,13 +108,6 @@ class Repairer {
   }
 
  private:
-  // Cell of octant o around vertex (i,j,k), or -1 beyond the box.
-  int32_t octant_cell(int32_t i, int32_t j, int32_t k, int o) const {
-    const int32_t ci = i - 1 + (o & 1), cj = j - 1 + ((o >> 1) & 1), ck = k - 1 + ((o >> 2) & 1);
-    if (ci < 0 || cj < 0 || ck < 0 || ci >= grid_.nx || cj >= grid_.ny || ck >= grid_.nz) return -1;
-    return grid_.cell_id(ci, cj, ck);
-  }
-
   bool block_ok(const std::array<int32_t, 8>& cells) const {
     uint8_t present = 0;
     for (int o = 0; o < 8; ++o)
@@ -137,18 +130,14 @@ class Repairer {
     return true;
   }
 
-  std::array<int32_t, 8> block(int32_t i, int32_t j, int32_t k) const {
-    std::array<int32_t, 8> cells;
-    for (int o = 0; o < 8; ++o) cells[o] = octant_cell(i, j, k, o);
-    return cells;
+  bool vertex_ok(int32_t i, int32_t j, int32_t k) const {
+    return block_ok(grid_.cells_around_node(i, j, k));
   }
-
-  bool vertex_ok(int32_t i, int32_t j, int32_t k) const { return block_ok(block(i, j, k)); }
 
   // The cheapest flip (lowest |side value|: the cell the surface passes closest to its
   // centre) that makes this block manifold; failing that, the cheapest flip at all.
   bool choose_flip(int32_t i, int32_t j, int32_t k, int32_t& best_cell, uint8_t& best_code) {
-    const std::array<int32_t, 8> cells = block(i, j, k);
+    const std::array<int32_t, 8> cells = grid_.cells_around_node(i, j, k);
     double best_fixing = INFINITY, best_any = INFINITY;
     int32_t any_cell = -1;
     uint8_t any_code = 0;

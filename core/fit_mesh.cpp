@@ -292,8 +292,9 @@ class Fitter {
     for (int32_t n : moved) {
       const Vec3 start = node_position(n);
       std::vector<int32_t> cells;
-      for (int32_t c : cells_of_node(n))
-        if (code_is_kept(code_[c], options_.keep)) cells.push_back(c);
+      const auto [i, j, k] = grid_.node_ijk(n);
+      for (int32_t c : grid_.cells_around_node(i, j, k))
+        if (c >= 0 && code_is_kept(code_[c], options_.keep)) cells.push_back(c);
       // A node on a crease must not invert a cell either: held on the crease, it could not
       // move back out of the cell to untangle it.
       std::vector<bool> was_inverted;
@@ -321,21 +322,6 @@ class Fitter {
         if (projection_.cutter_of(c.surfaces[i]) == projection_.cutter_of(c.surfaces[j]))
           return true;
     return false;
-  }
-
-  // The grid cells that have `node` as a corner.
-  std::vector<int32_t> cells_of_node(int32_t node) const {
-    const auto [i, j, k] = grid_.node_ijk(node);
-    std::vector<int32_t> cells;
-    for (int32_t dk = -1; dk <= 0; ++dk)
-      for (int32_t dj = -1; dj <= 0; ++dj)
-        for (int32_t di = -1; di <= 0; ++di) {
-          const int32_t ci = i + di, cj = j + dj, ck = k + dk;
-          if (ci < 0 || cj < 0 || ck < 0 || ci >= grid_.nx || cj >= grid_.ny || ck >= grid_.nz)
-            continue;
-          cells.push_back(grid_.cell_id(ci, cj, ck));
-        }
-    return cells;
   }
 
   // For each kept region: a copy of every node on the region's interface faces, used by the

@@ -26,6 +26,17 @@ struct GridSpec {
     return {node % (nx + 1), (node / (nx + 1)) % (ny + 1), node / ((nx + 1) * (ny + 1))};
   }
   Vec3 node_position(int32_t i, int32_t j, int32_t k) const;
+  // The cells that have node (i, j, k) as a corner, by octant o = dx + 2 dy + 4 dz: the cell
+  // (i - 1 + dx, j - 1 + dy, k - 1 + dz), or -1 beyond the grid.
+  std::array<int32_t, 8> cells_around_node(int32_t i, int32_t j, int32_t k) const {
+    std::array<int32_t, 8> cells;
+    for (int o = 0; o < 8; ++o) {
+      const int32_t ci = i - 1 + (o & 1), cj = j - 1 + ((o >> 1) & 1), ck = k - 1 + ((o >> 2) & 1);
+      const bool inside = ci >= 0 && cj >= 0 && ck >= 0 && ci < nx && cj < ny && ck < nz;
+      cells[o] = inside ? cell_id(ci, cj, ck) : -1;
+    }
+    return cells;
+  }
   // Node-id offsets of a cell's corners (VTK order) from its first one, node_id(i, j, k).
   std::array<int32_t, 8> cell_corner_offsets() const {
     const int32_t dy = nx + 1, dz = (nx + 1) * (ny + 1);
