@@ -180,7 +180,7 @@ class Fitter {
         const int32_t own = face_surface_[&face - faces_.data()];
         int32_t keep = own;
         NodeConstraint& opposite = constraints[quad[(v + 2) & 3]];
-        if (c.num_surfaces == 2 && on_crease_curve(c) && released[(v + 2) & 3] &&
+        if (c.num_surfaces == 2 && projection_.holds_crease(c) && released[(v + 2) & 3] &&
             (opposite.surfaces[0] == c.surfaces[0] || opposite.surfaces[0] == c.surfaces[1])) {
           // Two opposite corners: one goes onto each side of the diagonal left on the curve,
           // each onto the patch nearer to it.
@@ -192,7 +192,7 @@ class Fitter {
           const bool this_onto_q = nearer_q(v) >= nearer_q(v + 2);
           keep = this_onto_q ? q : p;
           opposite.surfaces[0] = this_onto_q ? p : q;
-        } else if (c.num_surfaces == 2 && on_crease_curve(c)) {
+        } else if (c.num_surfaces == 2 && projection_.holds_crease(c)) {
           keep = c.surfaces[0] == own ? c.surfaces[1] : c.surfaces[0];
         }
         released[v] = true;
@@ -298,7 +298,7 @@ class Fitter {
       // A node on a crease must not invert a cell either: held on the crease, it could not
       // move back out of the cell to untangle it.
       std::vector<bool> was_inverted;
-      if (on_crease_curve(constraints[n]))
+      if (projection_.holds_crease(constraints[n]))
         for (int32_t c : cells) was_inverted.push_back(hex_validity(mesh.corners(c)).inverted);
       double way = 1;
       for (int halving = 0; halving <= kRetreatHalvings; ++halving, way /= 2) {
@@ -313,15 +313,6 @@ class Fitter {
         mesh.set_node(n, start);
       }
     }
-  }
-
-  // Whether the node is held on a crease: on two or three patches of one cutter.
-  bool on_crease_curve(const NodeConstraint& c) const {
-    for (int i = 0; i < c.num_surfaces; ++i)
-      for (int j = i + 1; j < c.num_surfaces; ++j)
-        if (projection_.cutter_of(c.surfaces[i]) == projection_.cutter_of(c.surfaces[j]))
-          return true;
-    return false;
   }
 
   // For each kept region: a copy of every node on the region's interface faces, used by the

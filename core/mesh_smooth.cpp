@@ -490,8 +490,7 @@ class Smoother {
     if (!projection_.has_creases()) return true;
     if (c.num_surfaces == 1)
       return !projection_.on_crease(c.surfaces[0], surfaces_[c.surfaces[0]].closest(x));
-    return !(c.num_surfaces == 2 &&
-             projection_.cutter_of(c.surfaces[0]) == projection_.cutter_of(c.surfaces[1]) &&
+    return !(c.num_surfaces == 2 && projection_.holds_crease(c) &&
              projection_.at_corner(c.surfaces[0], surfaces_[c.surfaces[0]].closest(p)));
   }
 

@@ -59,6 +59,13 @@ ProjectionSurfaces::ProjectionSurfaces(const std::vector<TriSurface>& cutters,
   for (const TriSurface& patch : patch_surfaces_) queries_.emplace_back(patch);
 }
 
+bool ProjectionSurfaces::holds_crease(const NodeConstraint& c) const {
+  for (int i = 0; i < c.num_surfaces; ++i)
+    for (int j = i + 1; j < c.num_surfaces; ++j)
+      if (cutter_of(c.surfaces[i]) == cutter_of(c.surfaces[j])) return true;
+  return false;
+}
+
 bool ProjectionSurfaces::at_corner(int32_t patch, const SurfacePoint& point) const {
   const std::array<int32_t, 3>& t = patch_surfaces_[patch].triangles[point.triangle];
   switch (point.feature) {

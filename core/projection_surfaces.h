@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/node_constraint.h"
 #include "core/surface_query.h"
 #include "core/tri_surface.h"
 
@@ -27,6 +28,9 @@ class ProjectionSurfaces {
   // it meets another patch of its cutter, not on the cutter's own rim).
   bool on_crease(int32_t patch, const SurfacePoint& point) const;
   bool has_creases() const { return has_creases_; }
+  // Whether a node constrained by `c` is held on a crease: on two or three patches of one
+  // cutter.
+  bool holds_crease(const NodeConstraint& c) const;
   // Whether a closest point on `patch` is a corner: a vertex where three or more patches meet.
   bool at_corner(int32_t patch, const SurfacePoint& point) const;
 
