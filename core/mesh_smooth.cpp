@@ -39,6 +39,13 @@ double hex_badness(double q) {
   return t4 * t4;
 }
 
+// Whether a trial position beats the best so far in the pattern searches: it raises the worst
+// hex, or (soft) leaves it no lower and cuts the badness by a thousandth.
+bool beats(double worst, double badness, double best_worst, double best_badness, bool soft) {
+  return worst > best_worst + 1e-12 ||
+         (soft && worst >= best_worst && badness < best_badness * (1 - 1e-3));
+}
+
 // A change of a node's frame energy (about 1 per frame, 40 frames per node) too small to
 // pursue.
 constexpr double kEnergyChange = 1e-4;
@@ -241,8 +248,7 @@ class Smoother {
             const double b = badness(scratch.data());
             // Raise the worst hex first; where it cannot rise, improve the rest without
             // lowering it.
-            if (worst > best_worst + 1e-12 ||
-                (soft && worst >= best_worst && b < best * (1 - 1e-3))) {
+            if (beats(worst, b, best_worst, best, soft)) {
               best = b;
               best_worst = worst;
               best_p = p;
@@ -307,9 +313,7 @@ class Smoother {
               if (!project(a, pa + d, qa) || !project(b, pb + b_sign * d, qb)) continue;
               double badness;
               const double worst = evaluate(qa, qb, best_worst, badness);
-              if (!(worst > best_worst + 1e-12 ||
-                    (worst >= best_worst && badness < best_badness * (1 - 1e-3))))
-                continue;
+              if (!beats(worst, badness, best_worst, best_badness, true)) continue;
               best_worst = worst;
               best_badness = badness;
               pa = qa;
