@@ -174,7 +174,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   fit_options.keep = options.keep;
   fit_options.buffer = options.buffer;
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
-  FittedMesh fitted = fit_mesh(grid, labels, fields, sides, queries, projection, fit_options);
+  const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
+  FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, fit_options);
   fields.clear();
   result.stats.moved_nodes = fitted.moved_nodes;
   result.stats.buffer_hexes = fitted.buffer_hexes;
@@ -188,7 +189,6 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = options.smooth_iterations;
-    const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
     const SmoothStats s =
         smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");

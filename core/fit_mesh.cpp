@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/quality_metrics.h"
-#include "core/union_boundary.h"
 
 namespace hexcut {
 namespace {
@@ -41,7 +40,7 @@ constexpr int8_t kLowerFace[3] = {5, 2, 0};
 class Fitter {
  public:
   Fitter(const GridSpec& grid, const CellLabels& labels, const std::vector<GridField>& fields,
-         const std::vector<SideField>& sides, const std::vector<SurfaceQuery>& cutters,
+         const std::vector<SideField>& sides, const UnionBoundary& unions,
          const ProjectionSurfaces& projection, const FitOptions& options)
       : grid_(grid),
         code_(labels.code),
@@ -51,7 +50,7 @@ class Fitter {
         surfaces_(projection.patches()),
         options_(options),
         corner_offset_(grid.cell_corner_offsets()),
-        union_(sides, cutters, projection, 1e-6 * grid.spacing().minCoeff()) {}
+        union_(unions) {}
 
   FittedMesh run() {
     FittedMesh out;
@@ -405,7 +404,7 @@ class Fitter {
   const std::vector<SurfaceQuery>& surfaces_;  // the projection patches
   FitOptions options_;
   std::array<int32_t, 8> corner_offset_;
-  UnionBoundary union_;
+  const UnionBoundary& union_;
   std::vector<InterfaceFace> faces_;
   std::vector<int32_t> face_surface_;   // per interface face: the (first) patch it lies on
   std::vector<int32_t> beyond_crease_;  // sorted: nodes on one patch projected onto its crease
@@ -415,9 +414,9 @@ class Fitter {
 
 FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const std::vector<GridField>& fields, const std::vector<SideField>& sides,
-                    const std::vector<SurfaceQuery>& cutters, const ProjectionSurfaces& projection,
+                    const UnionBoundary& unions, const ProjectionSurfaces& projection,
                     const FitOptions& options) {
-  return Fitter(grid, labels, fields, sides, cutters, projection, options).run();
+  return Fitter(grid, labels, fields, sides, unions, projection, options).run();
 }
 
 }  // namespace hexcut

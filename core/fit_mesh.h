@@ -14,6 +14,7 @@
 #include "core/node_constraint.h"
 #include "core/projection_surfaces.h"
 #include "core/surface_query.h"
+#include "core/union_boundary.h"
 
 namespace hexcut {
 
@@ -32,9 +33,10 @@ struct FittedMesh {
   int64_t removed_hexes = 0;
 };
 
+// `unions` puts nodes of one closed cutter inside another of their union onto its boundary.
 FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const std::vector<GridField>& fields, const std::vector<SideField>& sides,
-                    const std::vector<SurfaceQuery>& cutters, const ProjectionSurfaces& projection,
+                    const UnionBoundary& unions, const ProjectionSurfaces& projection,
                     const FitOptions& options);
 
 }  // namespace hexcut
