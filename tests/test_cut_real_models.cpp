@@ -30,6 +30,19 @@ int64_t genus(const TriSurface& s) {
   return (2 - euler) / 2;
 }
 
+// The flange cut with keep inside at 40 cells (default box), creases beyond `crease_degrees`.
+CutResult flange_at_40_cells(double crease_degrees) {
+  auto set = load_cutters(kRealModels + "/flange.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.cells = 40;
+  options.keep = Keep::kInside;
+  options.crease_degrees = crease_degrees;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  return std::move(result.value());
+}
+
 }  // namespace
 
 TEST_CASE("real models: closed, one part each, of the stated genus and volume") {
@@ -62,14 +75,7 @@ TEST_CASE("real models: closed, one part each, of the stated genus and volume") 
 }
 
 TEST_CASE("real models: the flange cut with keep inside at 40 cells") {
-  auto set = load_cutters(kRealModels + "/flange.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.cells = 40;
-  options.keep = Keep::kInside;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  const CutResult& r = result.value();
+  const CutResult r = flange_at_40_cells(180);
   CHECK(r.check.valid());
   CHECK(r.check.inverted_hexes == 0);
   CHECK(r.check.degenerate_hexes == 0);
@@ -78,15 +84,7 @@ TEST_CASE("real models: the flange cut with keep inside at 40 cells") {
 }
 
 TEST_CASE("real models: the flange's sharp edges captured at 40 cells") {
-  auto set = load_cutters(kRealModels + "/flange.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.cells = 40;
-  options.keep = Keep::kInside;
-  options.crease_degrees = 35;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  const CutResult& r = result.value();
+  const CutResult r = flange_at_40_cells(35);
   // Valid as fitted: no crease node had to let go of its crease.
   CHECK(r.check.valid());
   CHECK(r.warnings.empty());
