@@ -1,7 +1,10 @@
 // The paper's cases at 20 cells on the shared models: valid, conformal, close to the target
 // volume and surface, and at least the paper's quality.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/cut.h"
@@ -51,6 +54,51 @@ double surface_distance_in_cells(const CutResult& r, const std::vector<TriSurfac
     worst = std::max(worst, d / r.stats.cell_size);
   }
   return worst;
+}
+
+double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (a + t * d - p).norm();
+}
+
+// The mesh's chain along the curve where the box plane z = `z` meets the cutter: the
+// boundary edges between a quad on that plane and a quad on the cutter (its four nodes within
+// 0.02 cells of it). Returns the largest distance, in cells, from a point of `curve` to the
+// chain and from a chain edge's midpoint to `curve` (both infinite without a chain).
+double chain_distance_in_cells(const CutResult& r, const TriSurface& cutter, double z,
+                               const std::vector<Vec3>& curve) {
+  const SurfaceQuery query(cutter);
+  const BoundaryQuads quads = boundary_quads(r.mesh);
+  std::map<std::pair<int32_t, int32_t>, int> sides;  // edge -> 1: plane quad, 2: cutter quad
+  for (int32_t q = 0; q < quads.size(); ++q) {
+    bool on_plane = true, on_cutter = true;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p = r.mesh.node(quads.nodes[4 * q + k]);
+      on_plane = on_plane && p.z() == z;
+      on_cutter = on_cutter && query.closest(p).distance < 0.02 * r.stats.cell_size;
+    }
+    if (on_plane == on_cutter) continue;
+    for (int k = 0; k < 4; ++k) {
+      const int32_t a = quads.nodes[4 * q + k], b = quads.nodes[4 * q + (k + 1) % 4];
+      sides[{std::min(a, b), std::max(a, b)}] |= on_plane ? 1 : 2;
+    }
+  }
+  std::vector<std::pair<Vec3, Vec3>> chain;
+  for (const auto& [edge, side] : sides)
+    if (side == 3) chain.emplace_back(r.mesh.node(edge.first), r.mesh.node(edge.second));
+  double worst = chain.empty() ? INFINITY : 0;
+  for (const Vec3& p : curve) {
+    double d = INFINITY;
+    for (const auto& [a, b] : chain) d = std::min(d, segment_distance(p, a, b));
+    worst = std::max(worst, d);
+  }
+  for (const auto& [a, b] : chain) {
+    double d = INFINITY;
+    for (const Vec3& p : curve) d = std::min(d, ((a + b) / 2 - p).norm());
+    worst = std::max(worst, d);
+  }
+  return worst / r.stats.cell_size;
 }
 
 // A shared model cut (keep outside) on the paper's block [-0.5, 0.5]^3, checked valid.
@@ -107,6 +155,27 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
         REQUIRE(volumes.size() == 2);
         for (const auto& [region, volume] : volumes) CHECK(volume == Approx(0.5).epsilon(0.01));
       }
+    }
+  }
+}
+
+TEST_CASE("cut models: mesh edges follow the rims where the cylinder meets the block") {
+  auto set = load_cutters(kModels + "/cylinder.glb");
+  REQUIRE(set.ok());
+  for (int64_t cells : {20, 40}) {
+    INFO(cells << " cells");
+    const CutResult r = valid_block_cut("cylinder.glb", cells);
+    for (double z : {-0.5, 0.5}) {
+      // The rim of the faceted cylinder (128 sides, radius 0.25), 16 points per side.
+      std::vector<Vec3> rim;
+      for (int i = 0; i < 128; ++i)
+        for (int j = 0; j < 16; ++j) {
+          const double t0 = 2 * M_PI * i / 128, t1 = 2 * M_PI * (i + 1) / 128, s = j / 16.0;
+          rim.push_back(0.25 * ((1 - s) * Vec3(std::cos(t0), std::sin(t0), 0) +
+                                s * Vec3(std::cos(t1), std::sin(t1), 0)) +
+                        Vec3(0, 0, z));
+        }
+      CHECK(chain_distance_in_cells(r, set->surfaces[0], z, rim) <= 0.1);
     }
   }
 }
