@@ -68,6 +68,19 @@ class StageClock {
   Clock::time_point start_ = Clock::now();
 };
 
+// Whether a grid node lies inside two closed cutters (of the union, the first side field).
+bool closed_cutters_overlap(const std::vector<GridField>& fields,
+                            const std::vector<SideField>& sides) {
+  if (sides.empty() || sides[0].cutters.size() < 2) return false;
+  const std::vector<int32_t>& closed = sides[0].cutters;
+  for (size_t n = 0; n < fields[closed[0]].sdf.size(); ++n) {
+    int inside = 0;
+    for (int32_t c : closed) inside += fields[c].sdf[n] < 0;
+    if (inside >= 2) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 double estimate_cut_memory(int64_t cells, int64_t cutters, int64_t triangles) {
@@ -161,7 +174,14 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   clock.end("classify");
 
   if (!report("label", 0)) return Status::error("cancelled");
-  const CellLabels labels = label_cells(grid, fields, sides, options.keep);
+  // Keeping the inside of overlapping closed cutters, the curve where they meet is re-entrant
+  // in the part. Meshed alone, the smoother folds the boundary quads along it into fins
+  // (inverted hexes at 8 of 35 resolutions of the two cylinders); meshed with the outside, the
+  // hexes on both sides hold the surface nodes, and the outside goes once smoothed.
+  const Keep mesh_keep = options.keep == Keep::kInside && closed_cutters_overlap(fields, sides)
+                             ? Keep::kAll
+                             : options.keep;
+  const CellLabels labels = label_cells(grid, fields, sides, mesh_keep);
   result.stats.relabelled_cells = labels.relabelled;
   result.stats.nonmanifold_vertices = labels.unresolved;
   if (labels.unresolved > 0)
@@ -171,19 +191,16 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   if (!report("fit", 0)) return Status::error("cancelled");
   FitOptions fit_options;
-  fit_options.keep = options.keep;
+  fit_options.keep = mesh_keep;
   fit_options.buffer = options.buffer;
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
   const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
   FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, fit_options);
   fields.clear();
   result.stats.moved_nodes = fitted.moved_nodes;
-  result.stats.buffer_hexes = fitted.buffer_hexes;
-  result.stats.removed_hexes = fitted.removed_hexes;
-  if (fitted.mesh.num_hexes() == 0)
-    return Status::error(
-        "cut: no hexes are left (every cell is on the removed side; check "
-        "--keep and the box)");
+  const Status no_hexes_left = Status::error(
+      "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
+  if (fitted.mesh.num_hexes() == 0) return no_hexes_left;
   clock.end("fit");
 
   if (options.smooth_iterations > 0) {
@@ -207,6 +224,12 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
       }
     }
   }
+  if (mesh_keep != options.keep) {
+    remove_unkept_hexes(fitted, options.keep);
+    if (fitted.mesh.num_hexes() == 0) return no_hexes_left;
+  }
+  result.stats.buffer_hexes = fitted.buffer_hexes;
+  result.stats.removed_hexes = fitted.removed_hexes;
   clock.end("smooth");
 
   if (!report("check", 0)) return Status::error("cancelled");

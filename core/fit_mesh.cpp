@@ -37,6 +37,24 @@ bool cell_acceptable(const HexCorners& corners, double min_gap) {
 constexpr int8_t kUpperFace[3] = {3, 4, 1};
 constexpr int8_t kLowerFace[3] = {5, 2, 0};
 
+// Drops the nodes no hex uses (with their constraints), renumbering the rest in order.
+void remove_unused_nodes(FittedMesh& out) {
+  HexMesh& mesh = out.mesh;
+  std::vector<int32_t> new_id(mesh.num_nodes(), -1);
+  for (int32_t& node : mesh.hex_verts) new_id[node] = 0;
+  int32_t next = 0;
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+    if (new_id[n] < 0) continue;
+    new_id[n] = next;
+    mesh.set_node(next, mesh.node(n));
+    out.constraints[next] = out.constraints[n];
+    ++next;
+  }
+  mesh.positions.resize(3 * static_cast<size_t>(next));
+  out.constraints.resize(next);
+  for (int32_t& node : mesh.hex_verts) node = new_id[node];
+}
+
 class Fitter {
  public:
   Fitter(const GridSpec& grid, const CellLabels& labels, const std::vector<GridField>& fields,
@@ -379,23 +397,6 @@ class Fitter {
     }
   }
 
-  static void remove_unused_nodes(FittedMesh& out) {
-    HexMesh& mesh = out.mesh;
-    std::vector<int32_t> new_id(mesh.num_nodes(), -1);
-    for (int32_t& node : mesh.hex_verts) new_id[node] = 0;
-    int32_t next = 0;
-    for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
-      if (new_id[n] < 0) continue;
-      new_id[n] = next;
-      mesh.set_node(next, mesh.node(n));
-      out.constraints[next] = out.constraints[n];
-      ++next;
-    }
-    mesh.positions.resize(3 * static_cast<size_t>(next));
-    out.constraints.resize(next);
-    for (int32_t& node : mesh.hex_verts) node = new_id[node];
-  }
-
   const GridSpec& grid_;
   const std::vector<uint8_t>& code_;
   const std::vector<GridField>& fields_;
@@ -417,6 +418,28 @@ FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const UnionBoundary& unions, const ProjectionSurfaces& projection,
                     const FitOptions& options) {
   return Fitter(grid, labels, fields, sides, unions, projection, options).run();
+}
+
+void remove_unkept_hexes(FittedMesh& fitted, Keep keep) {
+  HexMesh& mesh = fitted.mesh;
+  // The buffer hexes follow the cells (see insert_buffer_layers); filtering keeps that order.
+  const int32_t first_buffer_hex = mesh.num_hexes() - static_cast<int32_t>(fitted.buffer_hexes);
+  std::vector<int32_t> verts;
+  std::vector<int32_t> regions;
+  fitted.buffer_hexes = 0;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    const bool buffer = h >= first_buffer_hex;
+    if (!code_is_kept(static_cast<uint8_t>(mesh.hex_region[h]), keep)) {
+      fitted.removed_hexes += !buffer;
+      continue;
+    }
+    fitted.buffer_hexes += buffer;
+    verts.insert(verts.end(), mesh.hex(h), mesh.hex(h) + 8);
+    regions.push_back(mesh.hex_region[h]);
+  }
+  mesh.hex_verts = std::move(verts);
+  mesh.hex_region = std::move(regions);
+  remove_unused_nodes(fitted);
 }
 
 }  // namespace hexcut

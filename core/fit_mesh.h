@@ -39,4 +39,8 @@ FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const UnionBoundary& unions, const ProjectionSurfaces& projection,
                     const FitOptions& options);
 
+// Removes the hexes of the regions that `keep` does not keep, their buffer hexes with them,
+// and the nodes that only they used; updates the counts.
+void remove_unkept_hexes(FittedMesh& fitted, Keep keep);
+
 }  // namespace hexcut
