@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/mesh_topology.h"
 #include "core/node_energy.h"
@@ -29,8 +30,6 @@ HexFrames hex_frames(const HexCorners& p) {
   f.quality = hex_quality_of(worst);
   return f;
 }
-
-double element_quality(const HexCorners& p) { return hex_frames(p).quality; }
 
 // A smooth stand-in for the worst quality of a few hexes, so that a search does not stall
 // where two hexes are equally bad: the sum over the hexes of 1/(1+q)^8 (q >= -1).
@@ -270,25 +269,15 @@ class Smoother {
   // apart along each axis. The node-by-node search stalls where moving either node alone
   // lowers a hex that moving both would not. Raises the worst hex around the two nodes first,
   // then the badness of the others without lowering the worst; returns whether they moved.
-  bool optimise_edge(int32_t a, int32_t b, std::vector<int32_t>& hexes) {
-    hexes.clear();
-    for (int32_t n : {a, b})
-      for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
-        if (std::find(hexes.begin(), hexes.end(), node_hexes_.hexes[i]) == hexes.end())
-          hexes.push_back(node_hexes_.hexes[i]);
-    // Worst quality and badness of `hexes` with a at pa and b at pb; stops early, returning
+  bool optimise_edge(int32_t a, int32_t b) {
+    load_edge_star(a, b);
+    // Worst quality and badness of the hexes with a at pa and b at pb; stops early, returning
     // a value below `give_up`, once a hex is worse than it (such a move is rejected anyway).
     auto evaluate = [&](const Vec3& pa, const Vec3& pb, double give_up, double& badness) {
       double worst = INFINITY;
       badness = 0;
-      for (size_t i = 0; i < hexes.size(); ++i) {
-        HexCorners corners = mesh_.corners(hexes[i]);
-        const int32_t* hex = mesh_.hex(hexes[i]);
-        for (int k = 0; k < 8; ++k) {
-          if (hex[k] == a) corners[k] = pa;
-          if (hex[k] == b) corners[k] = pb;
-        }
-        const double q = element_quality(corners);
+      for (const EdgeHex& e : edge_star_) {
+        const double q = e.quality(pa, pb);
         worst = std::min(worst, q);
         if (worst < give_up) break;
         badness += hex_badness(q);
@@ -301,6 +290,7 @@ class Smoother {
     double best_worst = evaluate(pa, pb, -INFINITY, best_badness);
     const double length = (b0 - a0).norm();
     bool moved = false;
+    ProjectionMemo memo_a, memo_b;
     for (double step = 0.2 * length; step >= 0.01 * length; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
@@ -310,7 +300,8 @@ class Smoother {
             for (double b_sign : {1.0, -1.0}) {
               const Vec3 d = sign * step * Vec3::Unit(axis);
               Vec3 qa, qb;
-              if (!project(a, pa + d, qa) || !project(b, pb + b_sign * d, qb)) continue;
+              if (!project(a, pa + d, qa, memo_a) || !project(b, pb + b_sign * d, qb, memo_b))
+                continue;
               double badness;
               const double worst = evaluate(qa, qb, best_worst, badness);
               if (!beats(worst, badness, best_worst, best_badness, true)) continue;
@@ -325,7 +316,7 @@ class Smoother {
     if (!moved) return false;
     mesh_.set_node(a, pa);
     mesh_.set_node(b, pb);
-    for (int32_t h : hexes) frames_[slot_[h]] = hex_frames(mesh_.corners(h));
+    for (const EdgeHex& e : edge_star_) frames_[slot_[e.hex]] = hex_frames(mesh_.corners(e.hex));
     return true;
   }
 
@@ -346,9 +337,8 @@ class Smoother {
     }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    std::vector<int32_t> hexes;
     int64_t count = 0;
-    for (const auto& [a, b] : edges) count += optimise_edge(a, b, hexes);
+    for (const auto& [a, b] : edges) count += optimise_edge(a, b);
     return count;
   }
 
@@ -498,6 +488,30 @@ class Smoother {
              projection_.at_corner(c.surfaces[0], surfaces_[c.surfaces[0]].closest(p)));
   }
 
+  // The last two projections of a node. The edge search projects each trial point of a node
+  // twice (once per move of the other node); project() depends on nothing but the node and
+  // the point, so a point met again, bit for bit, takes the stored result.
+  struct ProjectionMemo {
+    Vec3 in[2], out[2];
+    bool ok[2];
+    int size = 0, next = 0;
+  };
+
+  bool project(int32_t node, const Vec3& x, Vec3& p, ProjectionMemo& memo) const {
+    for (int i = 0; i < memo.size; ++i)
+      if (std::memcmp(memo.in[i].data(), x.data(), sizeof(double) * 3) == 0) {
+        p = memo.out[i];
+        return memo.ok[i];
+      }
+    const bool ok = project(node, x, p);
+    memo.in[memo.next] = x;
+    memo.out[memo.next] = p;
+    memo.ok[memo.next] = ok;
+    memo.next ^= 1;
+    memo.size = std::min(memo.size + 1, 2);
+    return ok;
+  }
+
   static constexpr int kScratch = 5;  // scratch values per hex, see local_quality
 
   // A few directions, without allocating (free_directions is called for every node visit).
@@ -511,6 +525,50 @@ class Smoother {
     bool empty() const { return count == 0; }
     const Vec3& operator[](int i) const { return v[i]; }
   };
+
+  // A hex around the edge being moved by optimise_edge: only the frames that contain one of
+  // the edge's nodes are evaluated at a trial position (the minimum of frame values is exact,
+  // so the hex's quality is the one hex_frames would give, bit for bit).
+  struct EdgeHex {
+    int32_t hex;
+    HexCorners corners;
+    uint8_t at_a = 0, at_b = 0;  // bit k: corner k is node a (b)
+    int changed = 0;             // bit k: the frame at corner k contains a or b
+    double kept = INFINITY;      // least value of the other corner frames
+    double quality(const Vec3& pa, const Vec3& pb) const {
+      HexCorners p = corners;
+      for (int k = 0; k < 8; ++k) {
+        if (at_a & (1 << k)) p[k] = pa;
+        if (at_b & (1 << k)) p[k] = pb;
+      }
+      double worst = std::min(kept, centre_quality(p));
+      for (int k = 0; k < 8; ++k)
+        if (changed & (1 << k)) worst = std::min(worst, corner_quality(p, k));
+      return hex_quality_of(worst);
+    }
+  };
+
+  // The hexes of a, then those of b that a lacks, each ascending.
+  void load_edge_star(int32_t a, int32_t b) {
+    edge_star_.clear();
+    for (int32_t n : {a, b})
+      for (const int32_t* h = node_hexes_.begin(n); h != node_hexes_.end(n); ++h) {
+        if (n == b && std::binary_search(node_hexes_.begin(a), node_hexes_.end(a), *h)) continue;
+        EdgeHex e;
+        e.hex = *h;
+        e.corners = mesh_.corners(*h);
+        const int32_t* hex = mesh_.hex(*h);
+        for (int k = 0; k < 8; ++k) {
+          if (hex[k] == a) e.at_a |= static_cast<uint8_t>(1 << k);
+          if (hex[k] == b) e.at_b |= static_cast<uint8_t>(1 << k);
+          if (hex[k] == a || hex[k] == b) e.changed |= frames_with_corner(k);
+        }
+        const HexFrames& f = frames_[slot_[*h]];
+        for (int k = 0; k < 8; ++k)
+          if (!(e.changed & (1 << k))) e.kept = std::min(e.kept, f.corner[k]);
+        edge_star_.push_back(e);
+      }
+  }
 
   // Per band node, its hex-edge neighbours that share every constraint of the node: surface
   // neighbours for a surface node, curve neighbours for a curve node, all for a free node;
@@ -615,9 +673,10 @@ class Smoother {
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;
-  NodeStar star_;                 // the hexes of the node being moved, see load_star
-  std::vector<double> kept_;      // per hex of star_: its least value of the frames kept
-  std::vector<float> last_step_;  // per node: the compass step of its last improvement
+  NodeStar star_;                   // the hexes of the node being moved, see load_star
+  std::vector<double> kept_;        // per hex of star_: its least value of the frames kept
+  std::vector<EdgeHex> edge_star_;  // the hexes of the edge being moved, see load_edge_star
+  std::vector<float> last_step_;    // per node: the compass step of its last improvement
 };
 
 }  // namespace
