@@ -41,10 +41,16 @@ inline int local_corner(const int32_t* hex, int32_t node) {
 }
 
 // The hex's principal axes (sums of its four parallel edges): the Jacobian frame at its centre.
+// Component by component, in the order Eigen's expression would sum them: the compiler inlines
+// this in the smoother's innermost loops, where it did not inline Eigen's assignment loop.
 inline std::array<Vec3, 3> hex_principal_axes(const HexCorners& p) {
-  return {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
-          (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]),
-          (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3])};
+  std::array<Vec3, 3> x;
+  for (int i = 0; i < 3; ++i) {
+    x[0][i] = (p[1][i] - p[0][i]) + (p[2][i] - p[3][i]) + (p[5][i] - p[4][i]) + (p[6][i] - p[7][i]);
+    x[1][i] = (p[3][i] - p[0][i]) + (p[2][i] - p[1][i]) + (p[7][i] - p[4][i]) + (p[6][i] - p[5][i]);
+    x[2][i] = (p[4][i] - p[0][i]) + (p[5][i] - p[1][i]) + (p[6][i] - p[2][i]) + (p[7][i] - p[3][i]);
+  }
+  return x;
 }
 
 struct HexMesh {

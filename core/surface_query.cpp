@@ -12,9 +12,12 @@ namespace {
 
 constexpr int kLeafSize = 4;
 
+// Written out (summed as Eigen's squaredNorm sums three terms, d0 + (d1 + d2)) so that the
+// compiler inlines it in the traversal.
 double box_distance_squared(const Box& box, const Vec3& p) {
-  const Vec3 d = (box.lo - p).cwiseMax(p - box.hi).cwiseMax(Vec3::Zero());
-  return d.squaredNorm();
+  double d[3];
+  for (int i = 0; i < 3; ++i) d[i] = std::max(std::max(box.lo[i] - p[i], p[i] - box.hi[i]), 0.0);
+  return d[0] * d[0] + (d[1] * d[1] + d[2] * d[2]);
 }
 
 double corner_angle(const Vec3& at, const Vec3& u, const Vec3& v) {
