@@ -98,17 +98,18 @@ class Smoother {
     ensure_scratch(scratch, node);
   }
 
-  // Worst quality of the hexes around the node of load_star() if it stood at `p`; keeps in
-  // `scratch`, per hex of the node, kScratch values for move(): the hex's quality, then the
-  // values of the frames at the node's corner and at its three edge neighbours.
+  // Worst quality of the hexes around the node of load_star() if it stood at `p` (puts it
+  // there in star_); keeps in `scratch`, per hex of the node, kScratch values for move(): the
+  // hex's quality, then the values of the frames at the node's corner and at its three edge
+  // neighbours.
   // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
   // rejects such a position anyway). With a bound, frames certainly above it take its value.
   double local_quality(const Vec3& p, double* scratch, double give_up = -INFINITY,
-                       const QualityBound* bound = nullptr) const {
+                       const QualityBound* bound = nullptr) {
     double worst = INFINITY;
     for (size_t i = 0; i < star_.hexes.size(); ++i) {
       const int k = star_.hexes[i].corner;
-      HexCorners corners = star_.hexes[i].corners;
+      HexCorners& corners = star_.hexes[i].corners;
       corners[k] = p;
       double* out = scratch + kScratch * i;
       // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a

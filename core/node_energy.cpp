@@ -19,7 +19,7 @@ void NodeStar::load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t no
     hexes.push_back({mesh.corners(*h), local_corner(mesh.hex(*h), node)});
 }
 
-NodeEnergy node_energy(const NodeStar& star, const Vec3& x, double delta, bool with_gradient) {
+NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gradient) {
   NodeEnergy out;
   // g: how the node enters the frame's columns.
   auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& g) {
@@ -29,8 +29,8 @@ NodeEnergy node_energy(const NodeStar& star, const Vec3& x, double delta, bool w
     out.min_det = std::min(out.min_det, e.det);
     if (with_gradient) out.gradient += e.gradient;
   };
-  for (const NodeStar::Hex& hex : star.hexes) {
-    HexCorners p = hex.corners;
+  for (NodeStar::Hex& hex : star.hexes) {
+    HexCorners& p = hex.corners;
     const int k = hex.corner;
     p[k] = x;
     const int* n = kHexCornerNeighbors[k];

@@ -19,7 +19,8 @@ struct NodeEnergy {
   Vec3 gradient{0, 0, 0};     // of value, with respect to the node's position
 };
 
-// The hexes around a node, copied once for the many trial positions of the node.
+// The hexes around a node, copied once for the many trial positions of the node: each trial
+// puts the node into the copies (at `corner`), which therefore hold its last trial position.
 struct NodeStar {
   struct Hex {
     HexCorners corners;
@@ -29,7 +30,8 @@ struct NodeStar {
   void load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node);
 };
 
-NodeEnergy node_energy(const NodeStar& star, const Vec3& x, double delta, bool with_gradient);
+// Moves the node to x in the star.
+NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gradient);
 
 // Solves H s = -g for a symmetric positive definite H of size m <= 3 (Cholesky); false when H
 // is not positive definite.
