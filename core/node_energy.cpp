@@ -14,9 +14,14 @@ constexpr double kAxisSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 
 }  // namespace
 
 void NodeStar::load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t node) {
-  hexes.clear();
-  for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h)
-    hexes.push_back({mesh.corners(*h), local_corner(mesh.hex(*h), node)});
+  // Written in place: the smoother loads a star for every node it visits.
+  hexes.resize(node_hexes.count(node));
+  Hex* out = hexes.data();
+  for (const int32_t* h = node_hexes.begin(node); h != node_hexes.end(node); ++h, ++out) {
+    const int32_t* hex = mesh.hex(*h);
+    for (int k = 0; k < 8; ++k) out->corners[k] = mesh.node(hex[k]);
+    out->corner = local_corner(hex, node);
+  }
 }
 
 NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gradient) {
