@@ -234,7 +234,13 @@ class Smoother {
     Vec3 position = start;
     const size_t used = static_cast<size_t>(kScratch * n);
     std::copy_n(scratch.data(), used, best_scratch.data());
-    for (; step >= min_step; step *= 0.5) {
+    // No trial position gives a worst hex above the cap, the least over the hexes of
+    // max(value of a frame the node does not enter, -1): once the worst hex is that high, the
+    // hard search evaluates every further trial in vain.
+    double cap = INFINITY;
+    for (double kept : kept_) cap = std::min(cap, std::max(kept, -1.0));
+    bool capped = !soft && !beats(cap, 0, best_worst, 0, false);
+    for (; step >= min_step && !capped; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
         improved = false;
@@ -242,7 +248,7 @@ class Smoother {
         for (const Vec3& d : directions)
           for (double sign : {1.0, -1.0}) {
             Vec3 p;
-            if (!project(node, position + sign * step * d, p)) continue;
+            if (capped || !project(node, position + sign * step * d, p)) continue;
             const double worst = local_quality(p, scratch.data(), best_worst);
             if (worst < best_worst) continue;
             const double b = badness(scratch.data());
@@ -255,6 +261,7 @@ class Smoother {
               last_success = step;
               std::copy_n(scratch.data(), used, best_scratch.data());
               improved = true;
+              capped = !soft && !beats(cap, 0, best_worst, 0, false);
             }
           }
         position = best_p;
