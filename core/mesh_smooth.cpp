@@ -235,11 +235,17 @@ class Smoother {
     const size_t used = static_cast<size_t>(kScratch * n);
     std::copy_n(scratch.data(), used, best_scratch.data());
     // No trial position gives a worst hex above the cap, the least over the hexes of
-    // max(value of a frame the node does not enter, -1): once the worst hex is that high, the
-    // hard search evaluates every further trial in vain.
-    double cap = INFINITY;
-    for (double kept : kept_) cap = std::min(cap, std::max(kept, -1.0));
-    bool capped = !soft && !beats(cap, 0, best_worst, 0, false);
+    // max(value of a frame the node does not enter, -1), nor (with no hex below -1) a badness
+    // below that of those values: once even they would not beat the best, every further trial
+    // is evaluated in vain.
+    double cap = INFINITY, least_badness = 0;
+    for (double kept : kept_) {
+      cap = std::min(cap, std::max(kept, -1.0));
+      least_badness += kept > -1 ? hex_badness(kept) : 0;
+    }
+    if (!(best_worst >= -1)) least_badness = 0;
+    auto is_capped = [&] { return !beats(cap, least_badness, best_worst, best, soft); };
+    bool capped = is_capped();
     for (; step >= min_step && !capped; step *= 0.5) {
       bool improved = true;
       for (int tries = 0; improved && tries < 4; ++tries) {
@@ -261,7 +267,7 @@ class Smoother {
               last_success = step;
               std::copy_n(scratch.data(), used, best_scratch.data());
               improved = true;
-              capped = !soft && !beats(cap, 0, best_worst, 0, false);
+              capped = is_capped();
             }
           }
         position = best_p;
