@@ -189,19 +189,23 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
                               " grid vertices stay non-manifold after the repair");
   clock.end("label");
 
-  if (!report("fit", 0)) return Status::error("cancelled");
+  if (!report("move", 0)) return Status::error("cancelled");
   FitOptions fit_options;
   fit_options.keep = mesh_keep;
   fit_options.buffer = options.buffer;
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
   const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
-  FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, fit_options);
+  FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, fit_options, [&] {
+    clock.end("move");
+    report("buffer", 0);
+  });
+  if (cancelled) return Status::error("cancelled");
   fields.clear();
   result.stats.moved_nodes = fitted.moved_nodes;
   const Status no_hexes_left = Status::error(
       "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
   if (fitted.mesh.num_hexes() == 0) return no_hexes_left;
-  clock.end("fit");
+  clock.end("buffer");
 
   if (options.smooth_iterations > 0) {
     SmoothOptions smooth;

@@ -70,7 +70,7 @@ class Fitter {
         corner_offset_(grid.cell_corner_offsets()),
         union_(unions) {}
 
-  FittedMesh run() {
+  FittedMesh run(const std::function<void()>& moves_done) {
     FittedMesh out;
     out.mesh = make_grid_mesh(grid_);
     out.constraints.resize(out.mesh.num_nodes());
@@ -95,6 +95,7 @@ class Fitter {
       mesh.hex_verts.insert(mesh.hex_verts.end(), grid_mesh.hex(c), grid_mesh.hex(c) + 8);
       mesh.hex_region.push_back(code_[c]);
     }
+    moves_done();
     if (options_.buffer) insert_buffer_layers(out, kept_hexes);
     remove_unused_nodes(out);
     return out;
@@ -416,8 +417,8 @@ class Fitter {
 FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const std::vector<GridField>& fields, const std::vector<SideField>& sides,
                     const UnionBoundary& unions, const ProjectionSurfaces& projection,
-                    const FitOptions& options) {
-  return Fitter(grid, labels, fields, sides, unions, projection, options).run();
+                    const FitOptions& options, const std::function<void()>& moves_done) {
+  return Fitter(grid, labels, fields, sides, unions, projection, options).run(moves_done);
 }
 
 void remove_unkept_hexes(FittedMesh& fitted, Keep keep) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/cell_labels.h"
@@ -34,10 +35,12 @@ struct FittedMesh {
 };
 
 // `unions` puts nodes of one closed cutter inside another of their union onto its boundary.
+// `moves_done` is called once the nodes have moved, before the buffer layer goes in (the two
+// stages are timed apart).
 FittedMesh fit_mesh(const GridSpec& grid, const CellLabels& labels,
                     const std::vector<GridField>& fields, const std::vector<SideField>& sides,
                     const UnionBoundary& unions, const ProjectionSurfaces& projection,
-                    const FitOptions& options);
+                    const FitOptions& options, const std::function<void()>& moves_done);
 
 // Removes the hexes of the regions that `keep` does not keep, their buffer hexes with them,
 // and the nodes that only they used; updates the counts.

@@ -138,7 +138,8 @@ TEST_CASE("cut steps: a buffer layer over a 2x2 patch") {
   options.keep = Keep::kAll;
   const ProjectionSurfaces projection(cutters, 35.0);
   const UnionBoundary unions(sides, queries, projection, 1e-9);
-  const FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, options);
+  const FittedMesh fitted =
+      fit_mesh(grid, labels, fields, sides, unions, projection, options, [] {});
   CHECK(fitted.moved_nodes == 9);
   CHECK(fitted.buffer_hexes == 8);  // 4 interface quads, one new hex on each side
   CHECK(fitted.mesh.num_hexes() == 16);

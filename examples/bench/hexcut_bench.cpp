@@ -42,7 +42,7 @@ const Case kCases[] = {
     {"sphere", "sphere.glb", Keep::kInside},
 };
 
-const char* const kStages[] = {"classify", "label", "fit", "smooth", "check", "export"};
+const char* const kStages[] = {"classify", "label", "move", "buffer", "smooth", "check", "export"};
 
 const cli::Command kBenchCommand = {
     "bench",

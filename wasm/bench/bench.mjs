@@ -17,7 +17,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { model, wasmDir } from '../test/helpers.mjs';
 import { BLOCK, CASES } from './cases.mjs';
 
-const STAGES = ['classify', 'label', 'fit', 'smooth', 'check', 'export'];
+const STAGES = ['classify', 'label', 'move', 'buffer', 'smooth', 'check', 'export'];
 
 // --smooth unset: the core's default number of sweeps (reported back in each run's options).
 function parseArgs(argv) {

@@ -134,15 +134,15 @@ test('progress: every stage reported in order with fractions in [0, 1], ending a
   });
   assert.ok(r.hexVerts.length > 0);
   const stages = [...new Set(calls.map(([s]) => s))];
-  assert.deepEqual(stages, ['classify', 'label', 'fit', 'smooth', 'check', 'done']);
-  assert.deepEqual(r.timings.map((s) => s.stage), ['classify', 'label', 'fit', 'smooth', 'check']);
+  assert.deepEqual(stages, ['classify', 'label', 'move', 'buffer', 'smooth', 'check', 'done']);
+  assert.deepEqual(r.timings.map((s) => s.stage), ['classify', 'label', 'move', 'buffer', 'smooth', 'check']);
   assert.ok(calls.every(([, f]) => f >= 0 && f <= 1));
   assert.deepEqual(calls.at(-1), ['done', 1]);
   assert.ok(calls.length > stages.length, 'the long stages report more than once');
 });
 
 test('cancel: returning false throws HexcutError cancelled; a throwing callback rethrows', () => {
-  assert.throws(() => wasmCut(['sphere.glb'], { cells: 10 }, (stage) => stage !== 'fit'),
+  assert.throws(() => wasmCut(['sphere.glb'], { cells: 10 }, (stage) => stage !== 'buffer'),
     { name: 'HexcutError', message: 'cancelled' });
   const boom = new TypeError('boom');
   assert.throws(() => wasmCut(['sphere.glb'], { cells: 10 }, (stage) => { if (stage === 'smooth') throw boom; }),
