@@ -18,6 +18,13 @@ double cube(double x) { return x * x * x; }
 struct HexFrames {
   double quality;
   double corner[8];
+  // The least value of the corner frames outside `changed` (bit k: the frame at corner k).
+  double least_kept(int changed) const {
+    double kept = INFINITY;
+    for (int k = 0; k < 8; ++k)
+      if (!(changed & (1 << k))) kept = std::min(kept, corner[k]);
+    return kept;
+  }
 };
 
 HexFrames hex_frames(const HexCorners& p) {
@@ -89,11 +96,8 @@ class Smoother {
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
       // The frames at the four corners the node does not enter keep their values.
       const HexFrames& f = frames_[slot_[node_hexes_.hexes[i]]];
-      const int changed = frames_with_corner(star_.hexes[i - node_hexes_.offsets[node]].corner);
-      double kept = INFINITY;
-      for (int j = 0; j < 8; ++j)
-        if (!(changed & (1 << j))) kept = std::min(kept, f.corner[j]);
-      kept_.push_back(kept);
+      kept_.push_back(
+          f.least_kept(frames_with_corner(star_.hexes[i - node_hexes_.offsets[node]].corner)));
     }
     ensure_scratch(scratch, node);
   }
@@ -577,9 +581,7 @@ class Smoother {
           if (hex[k] == b) e.at_b |= static_cast<uint8_t>(1 << k);
           if (hex[k] == a || hex[k] == b) e.changed |= frames_with_corner(k);
         }
-        const HexFrames& f = frames_[slot_[*h]];
-        for (int k = 0; k < 8; ++k)
-          if (!(e.changed & (1 << k))) e.kept = std::min(e.kept, f.corner[k]);
+        e.kept = frames_[slot_[*h]].least_kept(e.changed);
         edge_star_.push_back(e);
       }
   }
