@@ -67,43 +67,18 @@ bool ProjectionSurfaces::holds_crease(const NodeConstraint& c) const {
 }
 
 bool ProjectionSurfaces::at_corner(int32_t patch, const SurfacePoint& point) const {
-  const std::array<int32_t, 3>& t = patch_surfaces_[patch].triangles[point.triangle];
-  switch (point.feature) {
-    case TriFeature::kVertexA:
-      return corner_vertex_[patch][t[0]];
-    case TriFeature::kVertexB:
-      return corner_vertex_[patch][t[1]];
-    case TriFeature::kVertexC:
-      return corner_vertex_[patch][t[2]];
-    default:
-      return false;
-  }
+  const int v = feature_vertex(point.feature);
+  return v >= 0 && corner_vertex_[patch][patch_surfaces_[patch].triangles[point.triangle][v]];
 }
 
 bool ProjectionSurfaces::on_crease(int32_t patch, const SurfacePoint& point) const {
   const std::array<int32_t, 3>& t = patch_surfaces_[patch].triangles[point.triangle];
-  const std::vector<bool>& vertex = crease_vertex_[patch];
-  auto edge = [&](int i, int j) {
-    const std::array<int32_t, 2> e{std::min(t[i], t[j]), std::max(t[i], t[j])};
-    return std::binary_search(crease_edges_[patch].begin(), crease_edges_[patch].end(), e);
-  };
-  switch (point.feature) {
-    case TriFeature::kVertexA:
-      return vertex[t[0]];
-    case TriFeature::kVertexB:
-      return vertex[t[1]];
-    case TriFeature::kVertexC:
-      return vertex[t[2]];
-    case TriFeature::kEdgeAB:
-      return edge(0, 1);
-    case TriFeature::kEdgeBC:
-      return edge(1, 2);
-    case TriFeature::kEdgeCA:
-      return edge(2, 0);
-    case TriFeature::kFace:
-      return false;
-  }
-  return false;
+  if (const int v = feature_vertex(point.feature); v >= 0) return crease_vertex_[patch][t[v]];
+  const int e = feature_edge(point.feature);
+  if (e < 0) return false;
+  const int32_t u = t[e], w = t[(e + 1) % 3];
+  return std::binary_search(crease_edges_[patch].begin(), crease_edges_[patch].end(),
+                            std::array<int32_t, 2>{std::min(u, w), std::max(u, w)});
 }
 
 }  // namespace hexcut

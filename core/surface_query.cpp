@@ -138,23 +138,10 @@ void SurfaceQuery::build_bvh() {
 }
 
 Vec3 SurfaceQuery::feature_normal(int32_t triangle, TriFeature feature) const {
-  const auto& tri = surface_->triangles[triangle];
-  switch (feature) {
-    case TriFeature::kVertexA:
-      return vertex_normals_[tri[0]];
-    case TriFeature::kVertexB:
-      return vertex_normals_[tri[1]];
-    case TriFeature::kVertexC:
-      return vertex_normals_[tri[2]];
-    case TriFeature::kEdgeAB:
-      return edge_normals_[triangle_edges_[triangle][0]];
-    case TriFeature::kEdgeBC:
-      return edge_normals_[triangle_edges_[triangle][1]];
-    case TriFeature::kEdgeCA:
-      return edge_normals_[triangle_edges_[triangle][2]];
-    case TriFeature::kFace:
-      break;
-  }
+  if (const int v = feature_vertex(feature); v >= 0)
+    return vertex_normals_[surface_->triangles[triangle][v]];
+  if (const int e = feature_edge(feature); e >= 0)
+    return edge_normals_[triangle_edges_[triangle][e]];
   return face_normals_[triangle];
 }
 

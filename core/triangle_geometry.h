@@ -8,6 +8,19 @@ namespace hexcut {
 // Which part of triangle (a, b, c) holds a closest point.
 enum class TriFeature : int8_t { kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeBC, kEdgeCA, kFace };
 
+// The corner (0, 1, 2 for a, b, c) that holds the point, or -1 for an edge or the face.
+inline int feature_vertex(TriFeature f) {
+  return f <= TriFeature::kVertexC ? static_cast<int>(f) : -1;
+}
+
+// The edge that holds the point, by its first corner (0: ab, 1: bc, 2: ca), or -1 for a vertex
+// or the face.
+inline int feature_edge(TriFeature f) {
+  return f >= TriFeature::kEdgeAB && f <= TriFeature::kEdgeCA
+             ? static_cast<int>(f) - static_cast<int>(TriFeature::kEdgeAB)
+             : -1;
+}
+
 struct TriClosest {
   Vec3 point;
   TriFeature feature;
