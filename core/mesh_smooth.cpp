@@ -67,8 +67,11 @@ class Smoother {
         box_(box),
         node_hexes_(build_node_hexes(mesh)),
         nodes_(band(band_layers)),
+        movable_(mesh.num_nodes(), 0),
         slot_(mesh.num_hexes(), -1),
-        last_step_(mesh.num_nodes(), 0) {
+        last_step_(mesh.num_nodes(), 0),
+        patch_index_(mesh.num_nodes(), -1) {
+    for (int32_t node : nodes_) movable_[node] = 1;
     // Only the hexes around the band nodes are ever evaluated.
     for (int32_t node : nodes_)
       for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h) {
@@ -340,9 +343,7 @@ class Smoother {
 
   // One pass of edge searches over the edges of the hexes below `target` whose nodes both
   // may move; returns how many edges moved.
-  int64_t optimise_edges(const std::vector<int32_t>& nodes, double target) {
-    std::vector<uint8_t> movable(mesh_.num_nodes(), 0);
-    for (int32_t n : nodes) movable[n] = 1;
+  int64_t optimise_edges(double target) {
     std::vector<std::pair<int32_t, int32_t>> edges;
     // A hex away from the band has no edge of two movable nodes.
     for (int32_t h = 0; h < mesh_.num_hexes(); ++h) {
@@ -350,7 +351,7 @@ class Smoother {
       const int32_t* hex = mesh_.hex(h);
       for (const auto& e : kHexEdges) {
         const int32_t a = hex[e[0]], b = hex[e[1]];
-        if (movable[a] && movable[b]) edges.emplace_back(std::min(a, b), std::max(a, b));
+        if (movable_[a] && movable_[b]) edges.emplace_back(std::min(a, b), std::max(a, b));
       }
     }
     std::sort(edges.begin(), edges.end());
@@ -486,6 +487,43 @@ class Smoother {
     return count;
   }
 
+  // Joint ascent of the movable nodes within two hex layers of a poor hex. The node and edge
+  // searches stall on plateaus, where each node is held by several equally poor hexes that
+  // only a joint move of all of them raises. The nodes step together along the gradient of a
+  // soft minimum of the frame values around them (a weighted sum that the frames near the
+  // worst dominate), each projected onto its constraint, while a step raises the worst hex
+  // around the moved nodes, or leaves it and cuts their badness; returns whether they moved.
+  bool optimise_patch(int32_t hex) {
+    gather_patch_nodes(hex);
+    double worst = INFINITY;
+    for (int32_t n : patch_nodes_) worst = std::min(worst, current_quality(n));
+    if (!(worst > 0)) return false;
+    const SoftMin soft{worst};
+    const double cutoff = kSoftMinReach * worst;
+    const double length = hex_edge_length(hex);
+    bool moved = false;
+    for (int iteration = 0; iteration < kPatchIterations; ++iteration) {
+      if (!patch_directions(soft, cutoff)) break;
+      if (!patch_line_search(0.1 * length, 0.002 * length)) break;
+      moved = true;
+    }
+    return moved;
+  }
+
+  // One pass of patch ascents around the hexes below `target`, worst first; returns how many
+  // patches moved.
+  int64_t optimise_patches(double target) {
+    std::vector<std::pair<double, int32_t>> poor;
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
+      if (slot_[h] >= 0 && frames_[slot_[h]].quality < target)
+        poor.emplace_back(frames_[slot_[h]].quality, h);
+    std::sort(poor.begin(), poor.end());
+    int64_t count = 0;
+    for (const auto& [quality, h] : poor)
+      if (frames_[slot_[h]].quality < target) count += optimise_patch(h);
+    return count;
+  }
+
   void mark_neighbourhood(int32_t node, std::vector<uint8_t>& marks) const {
     for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i)
       for (int k = 0; k < 8; ++k) marks[mesh_.hex(node_hexes_.hexes[i])[k]] = 1;
@@ -584,6 +622,155 @@ class Smoother {
         e.kept = frames_[slot_[*h]].least_kept(e.changed);
         edge_star_.push_back(e);
       }
+  }
+
+  // The weights of a soft minimum of frame values v >= reference > 0 (the worst at the start of
+  // a patch ascent): (reference / v)^32, by squaring, with IEEE operations only like all that
+  // decides here. e^-1.6 at 5 % above the reference, under 3e-7 beyond 1.6 times it.
+  struct SoftMin {
+    double reference;
+    double weight(double v) const {
+      double w = reference / v;
+      for (int i = 0; i < 5; ++i) w *= w;
+      return w;
+    }
+  };
+  static constexpr double kSoftMinReach = 1.6;  // frames beyond this times the worst: no weight
+  static constexpr int kPatchIterations = 30;
+
+  // A node of a patch ascent: where it starts a step and its direction (the largest of a
+  // patch's has unit length).
+  struct PatchMove {
+    int32_t node;
+    Vec3 from, direction;
+  };
+
+  // The movable corners of the hex and the movable nodes of their hexes, in patch_nodes_ (and
+  // their indices there in patch_index_, -1 for the other nodes).
+  void gather_patch_nodes(int32_t hex) {
+    for (int32_t n : patch_nodes_) patch_index_[n] = -1;
+    patch_nodes_.clear();
+    auto add = [this](int32_t n) {
+      if (!movable_[n] || patch_index_[n] >= 0) return;
+      patch_index_[n] = static_cast<int32_t>(patch_nodes_.size());
+      patch_nodes_.push_back(n);
+    };
+    for (int k = 0; k < 8; ++k) add(mesh_.hex(hex)[k]);
+    const size_t corners = patch_nodes_.size();
+    for (size_t i = 0; i < corners; ++i)
+      for (const int32_t* h = node_hexes_.begin(patch_nodes_[i]);
+           h != node_hexes_.end(patch_nodes_[i]); ++h)
+        for (int k = 0; k < 8; ++k) add(mesh_.hex(*h)[k]);
+  }
+
+  // Adds to patch_gradients_, at the hex's patch nodes, the soft minimum's weighted gradients
+  // of the hex's frame values.
+  void add_soft_gradient(int32_t hex, const SoftMin& soft) {
+    // d x_axis / d p_j of the principal axes (core/hex_mesh.h hex_principal_axes).
+    static constexpr double kAxisSign[3][8] = {
+        {-1, 1, 1, -1, -1, 1, 1, -1}, {-1, -1, 1, 1, -1, -1, 1, 1}, {-1, -1, -1, -1, 1, 1, 1, 1}};
+    const HexCorners p = mesh_.corners(hex);
+    Vec3 at[8], d[3];
+    for (Vec3& g : at) g.setZero();
+    for (int k = 0; k < 8; ++k) {
+      const int* n = kHexCornerNeighbors[k];
+      const double w = soft.weight(
+          frame_quality_gradient(p[n[0]] - p[k], p[n[1]] - p[k], p[n[2]] - p[k], true, d));
+      for (int e = 0; e < 3; ++e) {
+        at[n[e]] += w * d[e];
+        at[k] -= w * d[e];
+      }
+    }
+    const auto [x1, x2, x3] = hex_principal_axes(p);
+    const double w = soft.weight(frame_quality_gradient(x1, x2, x3, false, d));
+    for (int j = 0; j < 8; ++j)
+      for (int axis = 0; axis < 3; ++axis) at[j] += (w * kAxisSign[axis][j]) * d[axis];
+    const int32_t* v = mesh_.hex(hex);
+    for (int j = 0; j < 8; ++j)
+      if (patch_index_[v[j]] >= 0) patch_gradients_[patch_index_[v[j]]] += at[j];
+  }
+
+  // The ascent directions of the patch nodes, the soft minimum's gradient over the hexes below
+  // `cutoff` (the others' weights are negligible) within each node's free directions, in
+  // patch_moves_; false where none is left.
+  bool patch_directions(const SoftMin& soft, double cutoff) {
+    patch_hexes_.clear();
+    for (int32_t n : patch_nodes_)
+      for (const int32_t* h = node_hexes_.begin(n); h != node_hexes_.end(n); ++h)
+        if (frames_[slot_[*h]].quality < cutoff) patch_hexes_.push_back(*h);
+    std::sort(patch_hexes_.begin(), patch_hexes_.end());
+    patch_hexes_.erase(std::unique(patch_hexes_.begin(), patch_hexes_.end()), patch_hexes_.end());
+    patch_gradients_.assign(patch_nodes_.size(), Vec3::Zero());
+    for (int32_t h : patch_hexes_) add_soft_gradient(h, soft);
+    patch_moves_.clear();
+    double longest = 0;
+    for (size_t i = 0; i < patch_nodes_.size(); ++i) {
+      const int32_t n = patch_nodes_[i];
+      const Vec3 x = mesh_.node(n);
+      Vec3 direction = Vec3::Zero();
+      for (const Vec3& d : free_directions(n, x)) direction += patch_gradients_[i].dot(d) * d;
+      if (!(direction.squaredNorm() > 0)) continue;
+      patch_moves_.push_back({n, x, direction});
+      longest = std::max(longest, direction.norm());
+    }
+    // Nodes that would move less than 5 % of the farthest one stay, which spares their hexes'
+    // evaluations.
+    for (PatchMove& m : patch_moves_) m.direction /= longest;
+    patch_moves_.erase(std::remove_if(patch_moves_.begin(), patch_moves_.end(),
+                                      [](const PatchMove& m) { return m.direction.norm() < 0.05; }),
+                       patch_moves_.end());
+    return !patch_moves_.empty();
+  }
+
+  // Steps of the patch moves from `longest` down to `shortest` (the largest move of a node);
+  // takes the first that beats where they stand.
+  bool patch_line_search(double longest, double shortest) {
+    patch_hexes_.clear();
+    for (const PatchMove& m : patch_moves_)
+      patch_hexes_.insert(patch_hexes_.end(), node_hexes_.begin(m.node), node_hexes_.end(m.node));
+    std::sort(patch_hexes_.begin(), patch_hexes_.end());
+    patch_hexes_.erase(std::unique(patch_hexes_.begin(), patch_hexes_.end()), patch_hexes_.end());
+    double worst = INFINITY, badness = 0;
+    for (int32_t h : patch_hexes_) {
+      worst = std::min(worst, frames_[slot_[h]].quality);
+      badness += hex_badness(frames_[slot_[h]].quality);
+    }
+    patch_frames_.resize(patch_hexes_.size());
+    for (double step = longest; step >= shortest; step *= 0.5) {
+      bool projected = true;
+      for (const PatchMove& m : patch_moves_) {
+        Vec3 p;
+        projected = projected && project(m.node, m.from + step * m.direction, p);
+        if (projected) mesh_.set_node(m.node, p);
+      }
+      if (projected && patch_trial_beats(worst, badness)) {
+        for (size_t i = 0; i < patch_hexes_.size(); ++i)
+          frames_[slot_[patch_hexes_[i]]] = patch_frames_[i];
+        return true;
+      }
+      for (const PatchMove& m : patch_moves_) mesh_.set_node(m.node, m.from);
+    }
+    return false;
+  }
+
+  // Whether the hexes of the patch moves, where the mesh has them now, beat `worst` and
+  // `badness`; their frames in patch_frames_.
+  bool patch_trial_beats(double worst, double badness) {
+    double trial_worst = INFINITY, trial_badness = 0;
+    for (size_t i = 0; i < patch_hexes_.size(); ++i) {
+      patch_frames_[i] = hex_frames(mesh_.corners(patch_hexes_[i]));
+      trial_worst = std::min(trial_worst, patch_frames_[i].quality);
+      if (trial_worst < worst) return false;
+      trial_badness += hex_badness(patch_frames_[i].quality);
+    }
+    return beats(trial_worst, trial_badness, worst, badness, true);
+  }
+
+  double hex_edge_length(int32_t hex) const {
+    const int32_t* v = mesh_.hex(hex);
+    double sum = 0;
+    for (const auto& e : kHexEdges) sum += (mesh_.node(v[e[1]]) - mesh_.node(v[e[0]])).norm();
+    return sum / 12;
   }
 
   // Per band node, its hex-edge neighbours that share every constraint of the node: surface
@@ -686,6 +873,7 @@ class Smoother {
   Box box_;
   NodeHexes node_hexes_;
   std::vector<int32_t> nodes_;
+  std::vector<uint8_t> movable_;  // per node: whether it is a band node
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;
@@ -693,6 +881,13 @@ class Smoother {
   std::vector<double> kept_;        // per hex of star_: its least value of the frames kept
   std::vector<EdgeHex> edge_star_;  // the hexes of the edge being moved, see load_edge_star
   std::vector<float> last_step_;    // per node: the compass step of its last improvement
+  // The patch ascent's nodes, moves, the hexes of the moved nodes and their trial frames.
+  std::vector<int32_t> patch_nodes_;
+  std::vector<int32_t> patch_index_;   // per node: its index in patch_nodes_, or -1
+  std::vector<Vec3> patch_gradients_;  // per patch node
+  std::vector<PatchMove> patch_moves_;
+  std::vector<int32_t> patch_hexes_;  // the hexes of the gradient, then of the moved nodes
+  std::vector<HexFrames> patch_frames_;
 };
 
 }  // namespace
@@ -705,7 +900,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   const std::vector<int32_t>& nodes = smoother.nodes();
   stats.band_nodes = static_cast<int64_t>(nodes.size());
   const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes +
-                    options.edge_passes;
+                    options.edge_passes + options.patch_passes;
   int done = 0;
   std::vector<uint8_t> active(smoother.num_nodes(), 1), next_active(smoother.num_nodes(), 0);
   // The nodes marked during a sweep are the active ones of the next.
@@ -751,7 +946,12 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   // Where the worst hexes are still poor, the nodes of their edges move in pairs.
   for (int pass = 0; pass < options.edge_passes; ++pass, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    if (smoother.optimise_edges(nodes, cube(options.edge_target_quality)) == 0) break;
+    if (smoother.optimise_edges(cube(options.edge_target_quality)) == 0) break;
+  }
+  // Where poor hexes remain, the nodes around each move jointly.
+  for (int pass = 0; pass < options.patch_passes; ++pass, ++done) {
+    if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
+    if (smoother.optimise_patches(cube(options.patch_target_quality)) == 0) break;
   }
   return stats;
 }

@@ -1,7 +1,9 @@
 // Smoothing of the fitted mesh near the cutting surfaces: a guarded Laplacian; Newton sweeps
 // on a frame energy (inverse mean ratio, regularised so that it untangles inverted hexes, see
 // core/frame_energy.h); then a pattern search that raises the worst scaled Jacobian and shape
-// around each poor node, and one on the two nodes of each edge of the poorest hexes. Nodes keep
+// around each poor node, one on the two nodes of each edge of the poorest hexes, and last a
+// joint ascent of the nodes around each poor hex on a soft minimum of its neighbourhood's
+// frame values (where single nodes and edges stall on plateaus of equally poor hexes). Nodes keep
 // their constraints: surface nodes slide on their surface, feature-curve nodes on their curve, box
 // nodes on the box (a node on a union of cutters changes surface where it slid inside the other
 // cutter).
@@ -31,6 +33,8 @@ struct SmoothOptions {
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
   int32_t edge_passes = 3;            // passes of joint moves of the two nodes of an edge
   double edge_target_quality = 0.65;  // ... of the edges of hexes below this
+  int32_t patch_passes = 3;           // passes of joint moves of the nodes around a poor hex
+  double patch_target_quality = 0.7;  // ... of the hexes below this
 };
 
 struct SmoothStats {

@@ -59,6 +59,30 @@ inline double frame_quality(const Vec3& a, const Vec3& b, const Vec3& c, bool wi
   return std::min(sj_cubed, 27 * alpha * alpha / (sum * sum * sum));
 }
 
+// frame_quality's value of a frame with a positive determinant, and in `gradient` its
+// derivatives with respect to a, b and c: those of the lower of sj^3 and shape^3 (of the
+// minimum where it is differentiable). For the direction of the patch ascent.
+inline double frame_quality_gradient(const Vec3& a, const Vec3& b, const Vec3& c, bool with_shape,
+                                     Vec3 gradient[3]) {
+  const Vec3* edge[3] = {&a, &b, &c};
+  const Vec3 cofactor[3] = {b.cross(c), c.cross(a), a.cross(b)};
+  const double squared[3] = {a.squaredNorm(), b.squaredNorm(), c.squaredNorm()};
+  const double alpha = a.dot(cofactor[0]);
+  const double length = std::sqrt(squared[0] * squared[1] * squared[2]);
+  const double sj = alpha / length, sj_cubed = sj * sj * sj;
+  const double sum = squared[0] + squared[1] + squared[2];
+  const double shape_cubed = with_shape ? 27 * alpha * alpha / (sum * sum * sum) : INFINITY;
+  if (sj_cubed <= shape_cubed) {
+    // d sj / d e_i = cofactor_i / length - sj e_i / |e_i|^2.
+    for (int i = 0; i < 3; ++i)
+      gradient[i] = 3 * sj * sj * (cofactor[i] / length - (sj / squared[i]) * *edge[i]);
+    return sj_cubed;
+  }
+  for (int i = 0; i < 3; ++i)
+    gradient[i] = shape_cubed * ((2 / alpha) * cofactor[i] - (6 / sum) * *edge[i]);
+  return shape_cubed;
+}
+
 inline double corner_quality(const HexCorners& p, int k, const QualityBound* bound = nullptr) {
   const int* n = kHexCornerNeighbors[k];
   return frame_quality(p[n[0]] - p[k], p[n[1]] - p[k], p[n[2]] - p[k], true, bound);

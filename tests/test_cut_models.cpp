@@ -122,7 +122,7 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
       {"cylinder", Keep::kOutside, model_value("cylinder", "block_minus_cylinder_faceted"), 0.68},
       {"two_cylinders", Keep::kOutside, model_value("two_cylinders", "block_minus_union_analytic"),
        0.62},
-      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.53},
+      {"torus", Keep::kOutside, 1.0 - model_value("torus", "mesh_volume"), 0.59},
       {"sphere", Keep::kInside, model_value("sphere", "mesh_volume"), 0.70},
       {"sphere", Keep::kOutside, block_minus_sphere, 0.64},
       {"wavy_sheet", Keep::kAll, 1.0, 0.68},

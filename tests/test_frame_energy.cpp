@@ -1,11 +1,13 @@
 // The Newton smoother's objective: the frame energy (inverse mean ratio cubed) and its sum
-// around a node, checked against hand values and finite differences.
+// around a node, checked against hand values and finite differences; the patch ascent's frame
+// quality gradient likewise.
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/frame_energy.h"
 #include "core/grid.h"
 #include "core/node_energy.h"
+#include "core/smooth_quality.h"
 
 using namespace hexcut;
 
@@ -89,4 +91,34 @@ TEST_CASE("Newton step: solves H s = -g for positive definite H, refuses an inde
   CHECK(1 * s2[0] + 3 * s2[1] == Approx(-2));
   const double indefinite[3][3] = {{1, 2, 0}, {2, 1, 0}, {0, 0, 1}};
   CHECK_FALSE(solve_newton_step(indefinite, g, 3, s));
+}
+
+TEST_CASE("frame quality gradient: the value of frame_quality, derivatives by finite differences") {
+  // A sheared frame (sj^3 = 0.894^3 below shape^3 = 0.923^3), a stretched box corner (shape^3
+  // below sj^3 = 1), and the stretched box without the shape term (the centre frame).
+  struct Frame {
+    Vec3 a, b, c;
+    bool with_shape;
+  };
+  const Frame frames[] = {{Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0, 0, 1), true},
+                          {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 2), true},
+                          {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 2), false}};
+  const double expected[] = {std::pow(1 / std::sqrt(1.25), 3), 27.0 * 4 / (6 * 6 * 6), 1.0};
+  for (int f = 0; f < 3; ++f) {
+    const Frame& fr = frames[f];
+    Vec3 gradient[3];
+    const double value = frame_quality_gradient(fr.a, fr.b, fr.c, fr.with_shape, gradient);
+    CHECK(value == Approx(expected[f]).epsilon(1e-12));
+    CHECK(value == Approx(frame_quality(fr.a, fr.b, fr.c, fr.with_shape)).epsilon(1e-14));
+    const double h = 1e-6;
+    for (int edge = 0; edge < 3; ++edge)
+      for (int d = 0; d < 3; ++d) {
+        auto at = [&](double s) {
+          Vec3 e[3] = {fr.a, fr.b, fr.c};
+          e[edge][d] += s * h;
+          return frame_quality(e[0], e[1], e[2], fr.with_shape);
+        };
+        CHECK(gradient[edge][d] == Approx((at(1) - at(-1)) / (2 * h)).margin(1e-7));
+      }
+  }
 }
