@@ -9,6 +9,7 @@
 #include "core/cell_labels.h"
 #include "core/crease_release.h"
 #include "core/cut_guards.h"
+#include "core/cut_report.h"
 #include "core/fit_mesh.h"
 #include "core/grid.h"
 #include "core/grid_field.h"
@@ -238,8 +239,10 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   if (!report("check", 0)) return Status::error("cancelled");
   result.mesh = std::move(fitted.mesh);
-  result.check = check_mesh(result.mesh);
-  result.quality = quality_report(result.mesh);
+  MeshQuality quality = mesh_quality(result.mesh);
+  result.check = check_mesh(result.mesh, quality.validity);
+  result.quality = quality.report;
+  result.cell_fields = cut_cell_fields(std::move(quality));
   result.stats.final_hexes = result.mesh.num_hexes();
   result.stats.final_nodes = result.mesh.num_nodes();
   clock.end("check");

@@ -13,6 +13,7 @@
 #include "core/status.h"
 #include "core/tri_surface.h"
 #include "core/vec.h"
+#include "core/vtk_io.h"
 
 namespace hexcut {
 
@@ -65,6 +66,8 @@ struct CutResult {
   HexMesh mesh;
   CheckReport check;      // validity of `mesh`
   QualityReport quality;  // its quality statistics
+  // The cell arrays written with `mesh` (cut_cell_fields), evaluated with the check.
+  std::vector<CellField> cell_fields;
   CutStats stats;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;

@@ -95,14 +95,12 @@ std::string format_cut_report(const CutResult& result, const CutOptions& options
   return text;
 }
 
-std::vector<CellField> cut_cell_fields(const HexMesh& mesh) {
-  CellField invalid{"invalid", std::vector<double>(mesh.num_hexes(), 0.0), true};
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    const HexValidity v = hex_validity(mesh.corners(h));
-    if (v.degenerate || v.inverted) invalid.values[h] = 1;
-  }
-  std::vector<CellField> fields = {invalid};
-  for (CellField& f : quality_cell_fields(mesh)) fields.push_back(std::move(f));
+std::vector<CellField> cut_cell_fields(MeshQuality&& quality) {
+  std::vector<CellField> fields = {{"invalid", {}, true}};
+  fields[0].values.reserve(quality.validity.size());
+  for (const HexValidity& v : quality.validity)
+    fields[0].values.push_back(v.degenerate || v.inverted ? 1 : 0);
+  for (CellField& f : quality.fields) fields.push_back(std::move(f));
   return fields;
 }
 

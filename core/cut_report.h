@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/cut.h"
+#include "core/quality_fields.h"
 #include "core/vtk_io.h"
 
 namespace hexcut {
@@ -18,8 +19,8 @@ nlohmann::json to_json(const CutResult& result, const CutOptions& options);
 // The same for people: counts, the paper-style quality table, the check verdict.
 std::string format_cut_report(const CutResult& result, const CutOptions& options);
 
-// Cell arrays written with a cut mesh: region, 'invalid' (1 for inverted or degenerate hexes,
-// so a bad result shows its bad cells) and one per quality metric.
-std::vector<CellField> cut_cell_fields(const HexMesh& mesh);
+// Cell arrays written with a cut mesh (besides its region): 'invalid' (1 for inverted or
+// degenerate hexes, so a bad result shows its bad cells), then the quality fields.
+std::vector<CellField> cut_cell_fields(MeshQuality&& quality);
 
 }  // namespace hexcut

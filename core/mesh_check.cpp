@@ -56,7 +56,7 @@ int64_t count_regions(const HexMesh& mesh, bool regions_ok) {
   return std::unique(ids.begin(), ids.end()) - ids.begin();
 }
 
-void check_hexes(const HexMesh& mesh, CheckReport& r) {
+void check_hexes(const HexMesh& mesh, const std::vector<HexValidity>& validity, CheckReport& r) {
   Offenders out_of_range, repeated, degenerate, inverted;
   for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
     const int32_t* v = mesh.hex(h);
@@ -70,7 +70,7 @@ void check_hexes(const HexMesh& mesh, CheckReport& r) {
         break;
       }
     }
-    const HexValidity q = hex_validity(mesh.corners(h));
+    const HexValidity& q = validity[h];
     if (q.degenerate) degenerate.add(h);
     if (q.inverted) inverted.add(h);
   }
@@ -181,6 +181,14 @@ const CheckFinding* CheckReport::find(const std::string& kind) const {
 }
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options) {
+  std::vector<HexValidity> validity(mesh.num_hexes());
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    if (hex_nodes_in_range(mesh, h)) validity[h] = hex_validity(mesh.corners(h));
+  return check_mesh(mesh, validity, options);
+}
+
+CheckReport check_mesh(const HexMesh& mesh, const std::vector<HexValidity>& validity,
+                       const CheckOptions& options) {
   CheckReport r;
   r.hexes = mesh.num_hexes();
   r.nodes = mesh.num_nodes();
@@ -207,7 +215,7 @@ CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options) {
   }
   r.regions = count_regions(mesh, regions_ok);
 
-  check_hexes(mesh, r);
+  check_hexes(mesh, validity, r);
   Offenders duplicates;
   for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
   report(r, "duplicate_hex", Severity::kError,

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "core/quality_metrics.h"
 
 namespace hexcut {
 
@@ -54,6 +55,9 @@ struct CheckOptions {
 };
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options = {});
+// The same with each hex's hex_validity given (mesh_quality evaluates it with the metrics).
+CheckReport check_mesh(const HexMesh& mesh, const std::vector<HexValidity>& validity,
+                       const CheckOptions& options = {});
 
 nlohmann::json to_json(const CheckReport& report);
 // A few lines: the verdict and counts, then one line per finding.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/mesh_topology.h"
+#include "core/quality_fields.h"
 
 namespace hexcut {
 namespace {
@@ -107,25 +108,7 @@ std::vector<double> mesh_metric(const HexMesh& mesh, Metric metric) {
   return values;
 }
 
-QualityReport quality_report(const HexMesh& mesh) {
-  std::vector<MetricAccumulator> acc;
-  for (int m = 0; m < kNumMetrics; ++m) acc.emplace_back(metric_info(static_cast<Metric>(m)));
-  const MetricInfo& sj = metric_info(Metric::kScaledJacobian);
-  const MetricInfo& shape = metric_info(Metric::kShape);
-  QualityReport report;
-  report.scaled_jacobian_histogram = make_histogram(sj.full_min, sj.full_max, kReportHistogramBins);
-  report.shape_histogram = make_histogram(shape.full_min, shape.full_max, kReportHistogramBins);
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (!hex_nodes_in_range(mesh, h)) continue;
-    const HexQuality q = hex_quality(mesh.corners(h));
-    for (int m = 0; m < kNumMetrics; ++m) acc[m].add(q.value(static_cast<Metric>(m)));
-    report.scaled_jacobian_histogram.add(q.scaled_jacobian);
-    report.shape_histogram.add(q.shape);
-    ++report.hexes;
-  }
-  for (int m = 0; m < kNumMetrics; ++m) report.stats[m] = acc[m].stats();
-  return report;
-}
+QualityReport quality_report(const HexMesh& mesh) { return mesh_quality(mesh).report; }
 
 nlohmann::json to_json(const QualityReport& report) {
   nlohmann::json metrics = nlohmann::json::object();

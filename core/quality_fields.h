@@ -1,14 +1,27 @@
-// The quality metrics of a mesh as VTK cell arrays, one per entry of metric_table().
+// The quality of every hex of a mesh from one evaluation each: the metrics as VTK cell arrays
+// (one per entry of metric_table()), the validity that decides the check, and the report.
 #pragma once
 
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "core/quality.h"
+#include "core/quality_metrics.h"
 #include "core/vtk_io.h"
 
 namespace hexcut {
 
-// Named by the metric keys ("scaled_jacobian", "shape", ...), in metric_table() order.
+struct MeshQuality {
+  // Named by the metric keys ("scaled_jacobian", "shape", ...), in metric_table() order; NaN
+  // for hexes with a node id out of range.
+  std::vector<CellField> fields;
+  std::vector<HexValidity> validity;  // per hex as hex_validity decides (false out of range)
+  QualityReport report;               // quality_report(mesh)
+};
+
+MeshQuality mesh_quality(const HexMesh& mesh);
+
+// mesh_quality(mesh).fields.
 std::vector<CellField> quality_cell_fields(const HexMesh& mesh);
 
 }  // namespace hexcut

@@ -83,11 +83,13 @@ HexMesh mesh_from_js(const val& mesh) {
 // JSON crosses as text (JSON.parse in the wrapper): exact for doubles, one call for a tree.
 val json_to_js(const nlohmann::json& json) { return val(json.dump()); }
 
-// {metric key: Float64Array per hex} for every metric of the table.
-val per_hex_quality(const HexMesh& mesh) {
+// {metric key: Float64Array per hex} for every metric of the table, from the fields of that
+// name among `fields` (others, such as the cut's 'invalid', are left out).
+val per_hex_quality(const std::vector<CellField>& fields) {
   val per_hex = val::object();
-  for (const CellField& field : quality_cell_fields(mesh)) {
-    per_hex.set(field.name, to_js_array(field.values));
+  for (const MetricInfo& info : metric_table()) {
+    for (const CellField& field : fields)
+      if (field.name == info.key) per_hex.set(field.name, to_js_array(field.values));
   }
   return per_hex;
 }
@@ -213,7 +215,7 @@ val cut_js(val cutters_js, val options_js, val progress_js) {
     if (!cut_result) return error_value(cut_result.message());
     const CutResult& r = cut_result.value();
     val result = mesh_to_js(r.mesh);
-    result.set("quality", per_hex_quality(r.mesh));
+    result.set("quality", per_hex_quality(r.cell_fields));
     result.set("report", json_to_js(to_json(r, options.value())));
     result.set("loadWarnings", string_array(load_warnings));
     return result;
@@ -224,8 +226,9 @@ val quality(val mesh_js) {
   return guarded([&] {
     const HexMesh mesh = mesh_from_js(mesh_js);
     val result = val::object();
-    result.set("perHex", per_hex_quality(mesh));
-    result.set("stats", json_to_js(to_json(quality_report(mesh))));
+    MeshQuality q = mesh_quality(mesh);
+    result.set("perHex", per_hex_quality(q.fields));
+    result.set("stats", json_to_js(to_json(q.report)));
     return result;
   });
 }

@@ -51,9 +51,10 @@ const cli::Command kBenchCommand = {
     "      [--models DIR] [--json] [--save FILE]",
     "Cuts the block with each case's cutter at each resolution, once with smoothing (K\n"
     "sweeps, the core's default unless --smooth) and once without, each run in a fresh\n"
-    "process, and prints the time per stage (export = the .vtu with its cell arrays written\n"
-    "to memory), the total, grid hexes per second and the peak resident memory (VmHWM) per\n"
-    "grid hex. Cases: cylinder, two_cylinders, torus (keep outside), sphere (keep inside).",
+    "process, and prints the time per stage (export = the .vtu with its cell arrays, which\n"
+    "the check evaluates, written to memory), the total, grid hexes per second and the peak\n"
+    "resident memory (VmHWM) per grid hex. Cases: cylinder, two_cylinders, torus (keep\n"
+    "outside), sphere (keep inside).",
     0,
     0,
     {{"--cells", nullptr, "N,N,...", "cells along the box's longest side (default 20,40,80)"},
@@ -171,8 +172,7 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
   const int64_t peak_cut = peak_resident_bytes();
   cpu.report("export");
   const auto export_start = Clock::now();
-  const std::string vtu =
-      write_vtk(result->mesh, cut_cell_fields(result->mesh), VtkFormat::kXmlAppended);
+  const std::string vtu = write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended);
   const double export_seconds = seconds_since(export_start);
   cpu.report("");
   const double wall = seconds_since(start);

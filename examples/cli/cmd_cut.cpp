@@ -78,7 +78,7 @@ int run_cut(const Args& args) {
   }
   auto result = cut(cutters, options.value());
   if (!result) return input_error(args.command(), result.message());
-  if (Status s = write_vtk_file(*out, result->mesh, cut_cell_fields(result->mesh)); !s)
+  if (Status s = write_vtk_file(*out, result->mesh, result->cell_fields); !s)
     return input_error(args.command(), s.message());
 
   if (args.flag("--json")) {
