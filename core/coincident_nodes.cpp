@@ -8,14 +8,11 @@
 namespace hexcut {
 namespace {
 
-// The position travels with the entry: the scan then reads memory in sorted order.
+// The position travels with the entry: the scan then reads memory in bucket order.
 struct CellEntry {
   uint64_t hash;
   int32_t node;
   Vec3 p;
-  bool operator<(const CellEntry& o) const {
-    return hash != o.hash ? hash < o.hash : node < o.node;
-  }
 };
 
 uint64_t cell_hash(int64_t x, int64_t y, int64_t z) {
@@ -31,38 +28,6 @@ uint64_t cell_hash(int64_t x, int64_t y, int64_t z) {
   h ^= h >> 33;
   return h;
 }
-
-// Open-addressing map from a cell hash to the first of its entries in the sorted array.
-class CellTable {
- public:
-  explicit CellTable(const std::vector<CellEntry>& sorted) {
-    size_t capacity = 16;
-    while (capacity < 2 * sorted.size()) capacity *= 2;
-    mask_ = capacity - 1;
-    slots_.assign(capacity, {-1, 0});
-    for (size_t e = 0; e < sorted.size(); ++e) {
-      if (e > 0 && sorted[e].hash == sorted[e - 1].hash) continue;
-      size_t s = sorted[e].hash & mask_;
-      while (slots_[s].first >= 0) s = (s + 1) & mask_;
-      slots_[s] = {static_cast<int64_t>(e), sorted[e].hash};
-    }
-  }
-  // Index of the first entry with this hash, or -1.
-  int64_t find(uint64_t hash) const {
-    for (size_t s = hash & mask_;; s = (s + 1) & mask_) {
-      if (slots_[s].first < 0) return -1;
-      if (slots_[s].hash == hash) return slots_[s].first;
-    }
-  }
-
- private:
-  struct Slot {
-    int64_t first;
-    uint64_t hash;
-  };
-  size_t mask_ = 0;
-  std::vector<Slot> slots_;
-};
 
 }  // namespace
 
@@ -90,33 +55,44 @@ std::vector<CoincidentNode> coincident_nodes(const std::vector<double>& position
   auto cell_coord = [&](double x, double origin) {
     return static_cast<int64_t>(std::min(std::floor((x - origin) / size), kMaxCell));
   };
-  std::vector<CellEntry> entries;
-  entries.reserve(nodes.size());
-  for (int32_t i : nodes) {
-    const Vec3 p = point(i);
-    entries.push_back({cell_hash(cell_coord(p.x(), box.lo.x()), cell_coord(p.y(), box.lo.y()),
-                                 cell_coord(p.z(), box.lo.z())),
-                       i, p});
+  std::vector<uint64_t> hashes(nodes.size());
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const Vec3 p = point(nodes[k]);
+    hashes[k] = cell_hash(cell_coord(p.x(), box.lo.x()), cell_coord(p.y(), box.lo.y()),
+                          cell_coord(p.z(), box.lo.z()));
   }
-  std::sort(entries.begin(), entries.end());
-  const CellTable table(entries);
+  // Buckets by the low bits of the hash, filled in node order (a counting sort): a cell's
+  // nodes are those of its bucket with its hash, in ascending order.
+  size_t capacity = 16;
+  while (capacity < 2 * nodes.size()) capacity *= 2;
+  const uint64_t mask = capacity - 1;
+  std::vector<int32_t> offsets(capacity + 1, 0);
+  for (uint64_t h : hashes) ++offsets[(h & mask) + 1];
+  for (size_t b = 0; b < capacity; ++b) offsets[b + 1] += offsets[b];
+  std::vector<CellEntry> entries(nodes.size());
+  {
+    std::vector<int32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (size_t k = 0; k < nodes.size(); ++k)
+      entries[fill[hashes[k] & mask]++] = {hashes[k], nodes[k], point(nodes[k])};
+  }
 
   std::vector<CoincidentNode> out;
   const double tol2 = tolerance * tolerance;
-  auto earlier_within = [&](size_t first, uint64_t hash, int32_t node, const Vec3& p) {
-    for (size_t e = first; e < entries.size() && entries[e].hash == hash; ++e) {
+  // The first node of the cell with this hash before `node` within the tolerance of p.
+  auto earlier_within = [&](uint64_t hash, int32_t node, const Vec3& p) {
+    for (int32_t e = offsets[hash & mask]; e < offsets[(hash & mask) + 1]; ++e) {
       if (entries[e].node >= node) break;
-      if ((entries[e].p - p).squaredNorm() <= tol2) return entries[e].node;
+      if (entries[e].hash == hash && (entries[e].p - p).squaredNorm() <= tol2)
+        return entries[e].node;
     }
     return int32_t{-1};
   };
-  size_t run = 0;  // first entry of the current cell's run
-  for (size_t idx = 0; idx < entries.size(); ++idx) {
-    if (entries[idx].hash != entries[run].hash) run = idx;
-    const int32_t i = entries[idx].node;
-    const Vec3& p = entries[idx].p;
-    // Own cell first: the earlier nodes of its run precede idx.
-    int32_t found = earlier_within(run, entries[idx].hash, i, p);
+  // In bucket order, which reads the entries in memory order.
+  for (const CellEntry& entry : entries) {
+    const int32_t i = entry.node;
+    const Vec3& p = entry.p;
+    // Own cell first.
+    int32_t found = earlier_within(entry.hash, i, p);
     int64_t c[3], from[3], to[3];
     for (int a = 0; a < 3; ++a) {
       c[a] = cell_coord(p[a], box.lo[a]);
@@ -128,9 +104,7 @@ std::vector<CoincidentNode> coincident_nodes(const std::vector<double>& position
       for (int64_t dy = from[1]; dy <= to[1] && found < 0; ++dy)
         for (int64_t dz = from[2]; dz <= to[2] && found < 0; ++dz) {
           if (dx == 0 && dy == 0 && dz == 0) continue;
-          const uint64_t h = cell_hash(c[0] + dx, c[1] + dy, c[2] + dz);
-          const int64_t first = table.find(h);
-          if (first >= 0) found = earlier_within(static_cast<size_t>(first), h, i, p);
+          found = earlier_within(cell_hash(c[0] + dx, c[1] + dy, c[2] + dz), i, p);
         }
     if (found >= 0) out.push_back({i, found});
   }

@@ -239,8 +239,11 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   if (!report("check", 0)) return Status::error("cancelled");
   result.mesh = std::move(fitted.mesh);
-  MeshQuality quality = mesh_quality(result.mesh);
-  result.check = check_mesh(result.mesh, quality.validity);
+  MeshQuality quality;
+  result.check = check_mesh(result.mesh, [&]() -> const std::vector<HexValidity>& {
+    quality = mesh_quality(result.mesh);
+    return quality.validity;
+  });
   result.quality = quality.report;
   result.cell_fields = cut_cell_fields(std::move(quality));
   result.stats.final_hexes = result.mesh.num_hexes();

@@ -90,29 +90,33 @@ void check_hexes(const HexMesh& mesh, const std::vector<HexValidity>& validity, 
 }
 
 void check_faces(const HexMesh& mesh, const CheckOptions& options, CheckReport& r) {
-  const MeshFaces faces = build_faces(mesh, FaceScope::kWhole);
+  const bool per_region = options.per_region && r.regions > 1;
   Offenders overused, misoriented;
-  for (const OverusedFace& f : faces.overused) {
-    ++overused.count;
-    for (int32_t h : f.hexes) {
-      if (overused.ids.size() < kMaxFindingIds) overused.ids.push_back(h);
-    }
-  }
-  for (const QuadFace& f : faces.faces) {
-    if (f.boundary()) continue;
-    ++r.interior_faces;
-    if (!opposed(mesh, f)) misoriented.add_pair(f.hex[0], f.hex[1]);
-  }
-  r.boundary_quads = faces.num_boundary();
+  BoundaryQuads quads;  // of the whole mesh, unless per region
+  visit_faces(
+      mesh, FaceScope::kWhole,
+      [&](const QuadFace& f) {
+        if (f.boundary()) {
+          ++r.boundary_quads;
+          if (!per_region) quads.add(f);
+        } else {
+          ++r.interior_faces;
+          if (!opposed(mesh, f)) misoriented.add_pair(f.hex[0], f.hex[1]);
+        }
+      },
+      [&](OverusedFace&& f) {
+        ++overused.count;
+        for (int32_t h : f.hexes) {
+          if (overused.ids.size() < kMaxFindingIds) overused.ids.push_back(h);
+        }
+      });
   report(r, "face_in_more_than_two_hexes", Severity::kError,
          "faces used by more than two hexes (ids: their hexes)", std::move(overused));
   report(r, "misoriented_interior_face", Severity::kError,
          "interior faces used with the same orientation by both hexes (ids: hex pairs)",
          std::move(misoriented));
 
-  const bool per_region = options.per_region && r.regions > 1;
-  const BoundaryQuads quads =
-      per_region ? boundary_quads(mesh, FaceScope::kPerRegion) : boundary_quads(faces);
+  if (per_region) quads = boundary_quads(mesh, FaceScope::kPerRegion);
   std::vector<int32_t> patch;
   if (per_region) {
     for (int32_t h : quads.hexes) patch.push_back(mesh.hex_region[h]);
@@ -181,13 +185,19 @@ const CheckFinding* CheckReport::find(const std::string& kind) const {
 }
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options) {
-  std::vector<HexValidity> validity(mesh.num_hexes());
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
-    if (hex_nodes_in_range(mesh, h)) validity[h] = hex_validity(mesh.corners(h));
-  return check_mesh(mesh, validity, options);
+  std::vector<HexValidity> validity;
+  return check_mesh(
+      mesh,
+      [&]() -> const std::vector<HexValidity>& {
+        validity.resize(mesh.num_hexes());
+        for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+          if (hex_nodes_in_range(mesh, h)) validity[h] = hex_validity(mesh.corners(h));
+        return validity;
+      },
+      options);
 }
 
-CheckReport check_mesh(const HexMesh& mesh, const std::vector<HexValidity>& validity,
+CheckReport check_mesh(const HexMesh& mesh, const HexValidityFn& validity,
                        const CheckOptions& options) {
   CheckReport r;
   r.hexes = mesh.num_hexes();
@@ -215,13 +225,23 @@ CheckReport check_mesh(const HexMesh& mesh, const std::vector<HexValidity>& vali
   }
   r.regions = count_regions(mesh, regions_ok);
 
-  check_hexes(mesh, validity, r);
+  // The topology first, its findings listed after those of the hexes.
+  CheckReport topology = r;
+  topology.findings.clear();
   Offenders duplicates;
   for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
-  report(r, "duplicate_hex", Severity::kError,
+  report(topology, "duplicate_hex", Severity::kError,
          "hexes using the same 8 nodes as a hex of smaller id", std::move(duplicates));
-  if (!r.find("node_id_out_of_range")) check_faces(mesh, options, r);
-  check_nodes(mesh, options, r);
+  bool ids_in_range = true;
+  for (int32_t h = 0; h < mesh.num_hexes() && ids_in_range; ++h)
+    ids_in_range = hex_nodes_in_range(mesh, h);
+  if (ids_in_range) check_faces(mesh, options, topology);
+  check_nodes(mesh, options, topology);
+
+  check_hexes(mesh, validity(), r);
+  r.boundary_quads = topology.boundary_quads;
+  r.interior_faces = topology.interior_faces;
+  for (CheckFinding& f : topology.findings) r.findings.push_back(std::move(f));
   return r;
 }
 

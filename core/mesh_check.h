@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -55,8 +56,11 @@ struct CheckOptions {
 };
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options = {});
-// The same with each hex's hex_validity given (mesh_quality evaluates it with the metrics).
-CheckReport check_mesh(const HexMesh& mesh, const std::vector<HexValidity>& validity,
+// The same with each hex's hex_validity given by `validity`, which is called once, after the
+// topology checks have freed their scratch memory: a caller that evaluates every hex anyway
+// (mesh_quality) does it there, and its arrays reuse that memory instead of adding to it.
+using HexValidityFn = std::function<const std::vector<HexValidity>&()>;
+CheckReport check_mesh(const HexMesh& mesh, const HexValidityFn& validity,
                        const CheckOptions& options = {});
 
 nlohmann::json to_json(const CheckReport& report);

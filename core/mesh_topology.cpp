@@ -27,7 +27,9 @@ int64_t MeshFaces::num_boundary() const {
   return std::count_if(faces.begin(), faces.end(), [](const QuadFace& f) { return f.boundary(); });
 }
 
-MeshFaces build_faces(const HexMesh& mesh, FaceScope scope) {
+void visit_faces(const HexMesh& mesh, FaceScope scope,
+                 const std::function<void(const QuadFace&)>& face,
+                 const std::function<void(OverusedFace&&)>& overused) {
   const bool per_region =
       scope == FaceScope::kPerRegion && mesh.hex_region.size() == size_t(mesh.num_hexes());
   // Item = 6 * hex + local face.
@@ -37,18 +39,14 @@ MeshFaces build_faces(const HexMesh& mesh, FaceScope scope) {
     tag = per_region ? mesh.hex_region[h] : 0;
     return std::all_of(ids.begin(), ids.end(), [&](int32_t n) { return in_range(mesh, n); });
   };
-  MeshFaces out;
-  // Three faces per hex plus half the boundary quads, which a block of n^3 hexes has 6 n^2
-  // of: room for four times that, since outgrowing the reservation would double the vector.
-  const double hexes = static_cast<double>(mesh.num_hexes());
-  out.faces.reserve(static_cast<size_t>(3 * hexes + 12 * std::cbrt(hexes * hexes)) + 64);
   group_by_node_set<4>(mesh.num_nodes(), int64_t{6} * mesh.num_hexes(), key,
                        [&](const KeyedItem<4>* first, const KeyedItem<4>* last) {
                          const auto n = last - first;
                          if (n > 2) {
-                           OverusedFace& o = out.overused.emplace_back();
+                           OverusedFace o;
                            o.nodes = first->ids;
                            for (auto* e = first; e != last; ++e) o.hexes.push_back(e->item / 6);
+                           overused(std::move(o));
                            return;
                          }
                          QuadFace f;
@@ -57,24 +55,37 @@ MeshFaces build_faces(const HexMesh& mesh, FaceScope scope) {
                          f.local_face[0] = static_cast<int8_t>(first->item % 6);
                          f.hex[1] = n == 2 ? first[1].item / 6 : -1;
                          f.local_face[1] = static_cast<int8_t>(n == 2 ? first[1].item % 6 : -1);
-                         out.faces.push_back(f);
+                         face(f);
                        });
+}
+
+MeshFaces build_faces(const HexMesh& mesh, FaceScope scope) {
+  MeshFaces out;
+  // Three faces per hex plus half the boundary quads, which a block of n^3 hexes has 6 n^2
+  // of: room for four times that, since outgrowing the reservation would double the vector.
+  const double hexes = static_cast<double>(mesh.num_hexes());
+  out.faces.reserve(static_cast<size_t>(3 * hexes + 12 * std::cbrt(hexes * hexes)) + 64);
+  visit_faces(
+      mesh, scope, [&](const QuadFace& f) { out.faces.push_back(f); },
+      [&](OverusedFace&& o) { out.overused.push_back(std::move(o)); });
   return out;
 }
 
-BoundaryQuads boundary_quads(const MeshFaces& faces) {
-  BoundaryQuads out;
-  for (const QuadFace& f : faces.faces) {
-    if (!f.boundary()) continue;
-    out.nodes.insert(out.nodes.end(), f.nodes.begin(), f.nodes.end());
-    out.hexes.push_back(f.hex[0]);
-    out.local_faces.push_back(f.local_face[0]);
-  }
-  return out;
+void BoundaryQuads::add(const QuadFace& f) {
+  nodes.insert(nodes.end(), f.nodes.begin(), f.nodes.end());
+  hexes.push_back(f.hex[0]);
+  local_faces.push_back(f.local_face[0]);
 }
 
 BoundaryQuads boundary_quads(const HexMesh& mesh, FaceScope scope) {
-  return boundary_quads(build_faces(mesh, scope));
+  BoundaryQuads out;
+  visit_faces(
+      mesh, scope,
+      [&](const QuadFace& f) {
+        if (f.boundary()) out.add(f);
+      },
+      [](OverusedFace&&) {});
+  return out;
 }
 
 NodeHexes build_node_hexes(const HexMesh& mesh) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/hex_mesh.h"
@@ -43,6 +44,11 @@ struct MeshFaces {
 
 // Faces ordered by their smallest node id, then by key: deterministic for a given mesh.
 MeshFaces build_faces(const HexMesh& mesh, FaceScope scope = FaceScope::kWhole);
+// The faces of build_faces in its order, one at a time (without holding them all): `face` for
+// each face used by one or two hexes, `overused` for each of the others.
+void visit_faces(const HexMesh& mesh, FaceScope scope,
+                 const std::function<void(const QuadFace&)>& face,
+                 const std::function<void(OverusedFace&&)>& overused);
 
 // Outward boundary quads, 4 node ids each, with the hex and local face each came from.
 struct BoundaryQuads {
@@ -50,9 +56,9 @@ struct BoundaryQuads {
   std::vector<int32_t> hexes;       // one per quad
   std::vector<int8_t> local_faces;  // one per quad
   int32_t size() const { return static_cast<int32_t>(hexes.size()); }
+  void add(const QuadFace& boundary_face);
 };
 
-BoundaryQuads boundary_quads(const MeshFaces& faces);
 BoundaryQuads boundary_quads(const HexMesh& mesh, FaceScope scope = FaceScope::kWhole);
 
 // Node→hex adjacency in CSR form: the hexes of node n are hexes[offsets[n] .. offsets[n+1]),

@@ -30,18 +30,36 @@ void bucket_sort(int32_t num_buckets, int64_t count, BucketFn bucket, std::vecto
   offsets[0] = 0;
 }
 
+// Element-wise comparisons: std::array's operators go through memcmp and a generic
+// lexicographic loop, which dominate the grouping of millions of short keys.
 template <int K>
 struct KeyedItem {
   std::array<int32_t, K> ids;  // sorted
   int32_t tag;
   int32_t item;
-  bool same_key(const KeyedItem& o) const { return ids == o.ids && tag == o.tag; }
+  bool same_key(const KeyedItem& o) const {
+    for (int k = 0; k < K; ++k)
+      if (ids[k] != o.ids[k]) return false;
+    return tag == o.tag;
+  }
   bool operator<(const KeyedItem& o) const {
-    if (ids != o.ids) return ids < o.ids;
+    for (int k = 0; k < K; ++k)
+      if (ids[k] != o.ids[k]) return ids[k] < o.ids[k];
     if (tag != o.tag) return tag < o.tag;
     return item < o.item;
   }
 };
+
+// Insertion sort: K is at most 8.
+template <int K>
+void sort_ids(std::array<int32_t, K>& ids) {
+  for (int i = 1; i < K; ++i) {
+    const int32_t v = ids[i];
+    int j = i;
+    for (; j > 0 && ids[j - 1] > v; --j) ids[j] = ids[j - 1];
+    ids[j] = v;
+  }
+}
 
 // Groups items whose keys (K node ids compared as a set, plus a tag) are equal.
 // key(item, ids, tag) fills the ids in any order and the tag, and returns false to skip the
@@ -61,7 +79,7 @@ void group_by_node_set(int32_t num_nodes, int64_t num_items, KeyFn key, VisitFn 
     buf.clear();
     for (int32_t i = offsets[n]; i < offsets[n + 1]; ++i) {
       key(items[i], e.ids, e.tag);
-      std::sort(e.ids.begin(), e.ids.end());
+      sort_ids<K>(e.ids);
       e.item = items[i];
       buf.push_back(e);
     }
