@@ -1,4 +1,5 @@
 // Writers of legacy .vtk and XML .vtu unstructured grids of hexahedra.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -17,16 +18,33 @@ namespace {
 
 enum class ValueType { kFloat64, kInt32, kInt64, kUInt8 };
 
+// The bits of values [first, first + count) of an array: a double's for kFloat64, the
+// two's-complement integer for the other types.
+using FillBits = std::function<void(size_t first, size_t count, uint64_t* bits)>;
+
+// FillBits from value(i), the bits of value i: one indirect call per chunk, not per value.
+template <class Value>
+FillBits bits_of(Value value) {
+  return [value](size_t first, size_t count, uint64_t* bits) {
+    for (size_t i = 0; i < count; ++i) bits[i] = value(first + i);
+  };
+}
+
+uint64_t real_bits(double v) { return double_bits(v); }
+uint64_t integer_bits(int64_t v) { return static_cast<uint64_t>(v); }
+
 // An array to write, read on the fly from the mesh or a field rather than copied (a mesh of
 // millions of hexes would otherwise be held twice more while its file is written).
 struct OutArray {
   std::string name;
   ValueType type = ValueType::kFloat64;
   int components = 1;
-  size_t size = 0;                         // values, not tuples
-  std::function<double(size_t)> real;      // value i, for kFloat64
-  std::function<int64_t(size_t)> integer;  // value i, for the other types
+  size_t size = 0;  // values, not tuples
+  FillBits fill;
 };
+
+// Values are converted a chunk at a time.
+constexpr size_t kChunk = 4096;
 
 // Byte size and type names per ValueType, in enum order.
 struct TypeInfo {
@@ -45,64 +63,91 @@ const TypeInfo& type_info(ValueType t) {
 
 size_t byte_size(const OutArray& a) { return a.size * type_info(a.type).size; }
 
+// The low kSize bytes of each value in the given byte order (a constant size and order, so
+// the compiler turns the byte loop into one store).
+template <int kSize, bool kBigEndian>
+void store_bytes(const uint64_t* bits, size_t count, char* p) {
+  for (size_t i = 0; i < count; ++i, p += kSize)
+    for (int b = 0; b < kSize; ++b)
+      p[b] = static_cast<char>((bits[i] >> (8 * (kBigEndian ? kSize - 1 - b : b))) & 0xFF);
+}
+
+template <bool kBigEndian>
+void store_bytes(int size, const uint64_t* bits, size_t count, char* p) {
+  switch (size) {
+    case 1:
+      return store_bytes<1, kBigEndian>(bits, count, p);
+    case 4:
+      return store_bytes<4, kBigEndian>(bits, count, p);
+    default:
+      return store_bytes<8, kBigEndian>(bits, count, p);
+  }
+}
+
 // Appends the array's values, each in type_info(a.type).size bytes.
 void append_binary(std::string* out, const OutArray& a, bool big_endian) {
   const int size = type_info(a.type).size;
   const size_t start = out->size();
   out->resize(start + byte_size(a));
   char* p = &(*out)[start];
-  for (size_t i = 0; i < a.size; ++i, p += size) {
-    const uint64_t bits = a.type == ValueType::kFloat64 ? double_bits(a.real(i))
-                                                        : static_cast<uint64_t>(a.integer(i));
-    for (int b = 0; b < size; ++b)
-      p[b] = static_cast<char>((bits >> (8 * (big_endian ? size - 1 - b : b))) & 0xFF);
+  uint64_t bits[kChunk];
+  for (size_t first = 0; first < a.size; first += kChunk) {
+    const size_t count = std::min(kChunk, a.size - first);
+    a.fill(first, count, bits);
+    char* at = p + first * size;
+    if (big_endian) {
+      store_bytes<true>(size, bits, count, at);
+    } else {
+      store_bytes<false>(size, bits, count, at);
+    }
   }
 }
 
 // One tuple per line; doubles with 17 significant digits, which read back bit for bit.
 void append_ascii(std::string* out, const OutArray& a) {
   char buf[32];
-  for (size_t i = 0; i < a.size; ++i) {
-    if (a.type == ValueType::kFloat64) {
-      std::snprintf(buf, sizeof buf, "%.17g", a.real(i));
-    } else {
-      std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(a.integer(i)));
+  uint64_t bits[kChunk];
+  for (size_t first = 0; first < a.size; first += kChunk) {
+    const size_t count = std::min(kChunk, a.size - first);
+    a.fill(first, count, bits);
+    for (size_t k = 0; k < count; ++k) {
+      if (a.type == ValueType::kFloat64) {
+        std::snprintf(buf, sizeof buf, "%.17g", bits_double(bits[k]));
+      } else {
+        std::snprintf(buf, sizeof buf, "%lld",
+                      static_cast<long long>(static_cast<int64_t>(bits[k])));
+      }
+      *out += buf;
+      *out += (first + k + 1) % a.components == 0 ? '\n' : ' ';
     }
-    *out += buf;
-    *out += (i + 1) % a.components == 0 ? '\n' : ' ';
   }
 }
 
 OutArray points_array(const HexMesh& mesh) {
-  return {"Points",
-          ValueType::kFloat64,
-          3,
-          mesh.positions.size(),
-          [&mesh](size_t i) { return mesh.positions[i]; },
-          nullptr};
+  return {"Points", ValueType::kFloat64, 3, mesh.positions.size(),
+          bits_of([&mesh](size_t i) { return real_bits(mesh.positions[i]); })};
 }
 
 OutArray cell_types_array(const HexMesh& mesh, ValueType type) {
-  return {"types", type,
-          1,       static_cast<size_t>(mesh.num_hexes()),
-          nullptr, [](size_t) { return int64_t{vtk::kHexahedron}; }};
+  return {"types", type, 1, static_cast<size_t>(mesh.num_hexes()),
+          bits_of([](size_t) { return integer_bits(vtk::kHexahedron); })};
 }
 
 // "region" first, then the fields.
 std::vector<OutArray> cell_arrays(const HexMesh& mesh, const std::vector<CellField>& fields) {
   const auto n_hex = static_cast<size_t>(mesh.num_hexes());
   std::vector<OutArray> arrays;
-  arrays.push_back({"region", ValueType::kInt32, 1, n_hex, nullptr, [&mesh](size_t h) {
-                      return int64_t{h < mesh.hex_region.size() ? mesh.hex_region[h] : 0};
-                    }});
+  arrays.push_back({"region", ValueType::kInt32, 1, n_hex, bits_of([&mesh](size_t h) {
+                      return integer_bits(h < mesh.hex_region.size() ? mesh.hex_region[h] : 0);
+                    })});
   for (const CellField& f : fields) {
     const std::vector<double>& v = f.values;
     if (f.integer) {
-      arrays.push_back({f.name, ValueType::kInt32, 1, v.size(), nullptr,
-                        [&v](size_t i) { return static_cast<int64_t>(std::llround(v[i])); }});
+      arrays.push_back({f.name, ValueType::kInt32, 1, v.size(),
+                        bits_of([&v](size_t i) { return integer_bits(std::llround(v[i])); })});
     } else {
-      arrays.push_back(
-          {f.name, ValueType::kFloat64, 1, v.size(), [&v](size_t i) { return v[i]; }, nullptr});
+      arrays.push_back({f.name, ValueType::kFloat64, 1, v.size(),
+                        bits_of([&v](size_t i) { return real_bits(v[i]); })});
     }
   }
   return arrays;
@@ -153,14 +198,11 @@ std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fiel
   const std::string n_hex = std::to_string(mesh.num_hexes());
   const std::vector<OutArray> cell_data = cell_arrays(mesh, fields);
   // Each cell: its node count, then its nodes.
-  const OutArray cells{"",
-                       ValueType::kInt32,
-                       9,
-                       9 * static_cast<size_t>(mesh.num_hexes()),
-                       nullptr,
-                       [&mesh](size_t i) {
-                         return int64_t{i % 9 == 0 ? 8 : mesh.hex_verts[i / 9 * 8 + i % 9 - 1]};
-                       }};
+  const OutArray cells{
+      "", ValueType::kInt32, 9, 9 * static_cast<size_t>(mesh.num_hexes()),
+      bits_of([&mesh](size_t i) {
+        return integer_bits(i % 9 == 0 ? 8 : mesh.hex_verts[i / 9 * 8 + i % 9 - 1]);
+      })};
   const OutArray points = points_array(mesh);
   const OutArray types = cell_types_array(mesh, ValueType::kInt32);
   std::string out;
@@ -222,11 +264,11 @@ std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields,
   body += "      <Points>\n";
   put(points_array(mesh), in4);
   body += "      </Points>\n      <Cells>\n";
-  put({"connectivity", ValueType::kInt64, 1, mesh.hex_verts.size(), nullptr,
-       [&mesh](size_t i) { return int64_t{mesh.hex_verts[i]}; }},
+  put({"connectivity", ValueType::kInt64, 1, mesh.hex_verts.size(),
+       bits_of([&mesh](size_t i) { return integer_bits(mesh.hex_verts[i]); })},
       in4);
-  put({"offsets", ValueType::kInt64, 1, n_hex, nullptr,
-       [](size_t h) { return static_cast<int64_t>(8 * (h + 1)); }},
+  put({"offsets", ValueType::kInt64, 1, n_hex,
+       bits_of([](size_t h) { return integer_bits(static_cast<int64_t>(8 * (h + 1))); })},
       in4);
   put(cell_types_array(mesh, ValueType::kUInt8), in4);
   body += "      </Cells>\n      <CellData Scalars=\"region\">\n";
