@@ -27,6 +27,7 @@ add_library(hexcut_core
   vtk_xml_read.cpp
   xml_lite.cpp
   quality_fields.cpp
+  parallel.cpp
   # The cutting pipeline.
   cut.cpp
   cut_guards.cpp
@@ -52,6 +53,13 @@ target_link_libraries(hexcut_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
 # Eigen's SSE2 paths sum in another order than its scalar code in wasm: without them the
 # native and WebAssembly builds compute the same bits.
 target_compile_definitions(hexcut_core PUBLIC EIGEN_DONT_VECTORIZE)
+# Native builds run the check, the quality and the export on several threads when asked
+# (parallel.h); the WebAssembly build (Emscripten without pthreads) stays single-threaded.
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+  target_link_libraries(hexcut_core PUBLIC Threads::Threads)
+  target_compile_definitions(hexcut_core PRIVATE HEXCUT_THREADS)
+endif()
 target_include_directories(hexcut_core PRIVATE ${TINYGLTF_INCLUDE_DIR})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(hexcut_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -240,10 +240,15 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (!report("check", 0)) return Status::error("cancelled");
   result.mesh = std::move(fitted.mesh);
   MeshQuality quality;
-  result.check = check_mesh(result.mesh, [&]() -> const std::vector<HexValidity>& {
-    quality = mesh_quality(result.mesh);
-    return quality.validity;
-  });
+  CheckOptions check_options;
+  check_options.threads = options.threads;
+  result.check = check_mesh(
+      result.mesh,
+      [&]() -> const std::vector<HexValidity>& {
+        quality = mesh_quality(result.mesh, options.threads);
+        return quality.validity;
+      },
+      check_options);
   result.quality = quality.report;
   result.cell_fields = cut_cell_fields(std::move(quality));
   result.stats.final_hexes = result.mesh.num_hexes();

@@ -34,6 +34,9 @@ struct CutOptions {
   double crease_degrees = 180.0;
   // A cut whose estimated memory exceeds this is refused before anything is allocated.
   double memory_limit_bytes = 8e9;
+  // Threads of the check and the quality evaluation (parallel.h; 1 in WebAssembly whatever
+  // this says). The result is the same for any count.
+  int32_t threads = 1;
 };
 
 // Called between and during stages with the stage name and the fraction done (0..1).

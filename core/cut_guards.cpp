@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/grid.h"
+#include "core/parallel.h"
 #include "core/self_intersection.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
@@ -84,6 +85,9 @@ Status check_cut_options(const CutOptions& options) {
   if (options.smooth_iterations < 0)
     return Status::error("smooth_iterations: must not be negative (got " +
                          std::to_string(options.smooth_iterations) + ")");
+  if (options.threads < 1 || options.threads > kMaxThreads)
+    return Status::error("threads: expected 1 to " + std::to_string(kMaxThreads) + " (got " +
+                         std::to_string(options.threads) + ")");
   if (!(options.crease_degrees > 0 && options.crease_degrees <= 180))
     return Status::error("crease_degrees: expected degrees in (0, 180] (got " +
                          number(options.crease_degrees) + ")");

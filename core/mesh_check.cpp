@@ -6,6 +6,7 @@
 
 #include "core/coincident_nodes.h"
 #include "core/mesh_topology.h"
+#include "core/parallel.h"
 #include "core/quad_surface_check.h"
 #include "core/quality_metrics.h"
 
@@ -51,6 +52,14 @@ bool opposed(const HexMesh& mesh, const QuadFace& f) {
 
 int64_t count_regions(const HexMesh& mesh, bool regions_ok) {
   if (!regions_ok) return 1;
+  // Region ids are usually a few small codes: flags over their range, else a sort.
+  const auto [lo, hi] = std::minmax_element(mesh.hex_region.begin(), mesh.hex_region.end());
+  const int64_t span = int64_t{*hi} - *lo + 1;
+  if (span <= 2 * int64_t{mesh.num_hexes()} + 64) {
+    std::vector<uint8_t> seen(span, 0);
+    for (int32_t id : mesh.hex_region) seen[id - *lo] = 1;
+    return std::count(seen.begin(), seen.end(), 1);
+  }
   std::vector<int32_t> ids = mesh.hex_region;
   std::sort(ids.begin(), ids.end());
   return std::unique(ids.begin(), ids.end()) - ids.begin();
@@ -87,6 +96,13 @@ void check_hexes(const HexMesh& mesh, const std::vector<HexValidity>& validity, 
          std::move(degenerate));
   report(r, "inverted_hex", Severity::kError,
          "inverted hexes (a corner or the centre Jacobian is <= 0)", std::move(inverted));
+}
+
+void check_duplicates(const HexMesh& mesh, CheckReport& r) {
+  Offenders duplicates;
+  for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
+  report(r, "duplicate_hex", Severity::kError,
+         "hexes using the same 8 nodes as a hex of smaller id", std::move(duplicates));
 }
 
 void check_faces(const HexMesh& mesh, const CheckOptions& options, CheckReport& r) {
@@ -225,23 +241,25 @@ CheckReport check_mesh(const HexMesh& mesh, const HexValidityFn& validity,
   }
   r.regions = count_regions(mesh, regions_ok);
 
-  // The topology first, its findings listed after those of the hexes.
-  CheckReport topology = r;
-  topology.findings.clear();
-  Offenders duplicates;
-  for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
-  report(topology, "duplicate_hex", Severity::kError,
-         "hexes using the same 8 nodes as a hex of smaller id", std::move(duplicates));
+  // The topology first, its findings listed after those of the hexes: duplicates, faces,
+  // nodes, each task into a report of its own.
   bool ids_in_range = true;
   for (int32_t h = 0; h < mesh.num_hexes() && ids_in_range; ++h)
     ids_in_range = hex_nodes_in_range(mesh, h);
-  if (ids_in_range) check_faces(mesh, options, topology);
-  check_nodes(mesh, options, topology);
+  CheckReport no_findings = r;
+  no_findings.findings.clear();
+  std::vector<CheckReport> parts(3, no_findings);
+  parallel_tasks(options.threads, {[&] { check_duplicates(mesh, parts[0]); },
+                                   [&] {
+                                     if (ids_in_range) check_faces(mesh, options, parts[1]);
+                                   },
+                                   [&] { check_nodes(mesh, options, parts[2]); }});
 
   check_hexes(mesh, validity(), r);
-  r.boundary_quads = topology.boundary_quads;
-  r.interior_faces = topology.interior_faces;
-  for (CheckFinding& f : topology.findings) r.findings.push_back(std::move(f));
+  r.boundary_quads = parts[1].boundary_quads;
+  r.interior_faces = parts[1].interior_faces;
+  for (CheckReport& part : parts)
+    for (CheckFinding& f : part.findings) r.findings.push_back(std::move(f));
   return r;
 }
 

@@ -53,6 +53,7 @@ struct CheckReport {
 struct CheckOptions {
   bool per_region = true;
   double coincident_tolerance = 1e-9;  // relative to the bounding-box diagonal of the nodes
+  int threads = 1;  // the face, duplicate and node checks side by side (parallel.h)
 };
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options = {});

@@ -3,40 +3,53 @@
 #include <limits>
 
 #include "core/mesh_topology.h"
+#include "core/parallel.h"
 
 namespace hexcut {
 namespace {
 
-// The statistics of the values in hex order, as quality_report streams them.
-QualityReport report_of(const HexMesh& mesh, const std::vector<CellField>& fields) {
+// The statistics of the values of the hexes in range, in hex order as quality_report streams
+// them (each accumulator on its own, so they may run side by side).
+QualityReport report_of(const std::vector<CellField>& fields, const std::vector<uint8_t>& in_range,
+                        int threads) {
   const std::vector<MetricInfo>& table = metric_table();
-  std::vector<MetricAccumulator> acc;
-  for (const MetricInfo& info : table) acc.emplace_back(info);
   const MetricInfo& sj = metric_info(Metric::kScaledJacobian);
   const MetricInfo& shape = metric_info(Metric::kShape);
   QualityReport report;
   report.scaled_jacobian_histogram = make_histogram(sj.full_min, sj.full_max, kReportHistogramBins);
   report.shape_histogram = make_histogram(shape.full_min, shape.full_max, kReportHistogramBins);
-  size_t sj_field = 0, shape_field = 0;
-  for (size_t m = 0; m < table.size(); ++m) {
-    if (table[m].metric == Metric::kScaledJacobian) sj_field = m;
-    if (table[m].metric == Metric::kShape) shape_field = m;
+  auto values = [&](Metric metric) -> const std::vector<double>& {
+    for (size_t m = 0; m < table.size(); ++m)
+      if (table[m].metric == metric) return fields[m].values;
+    return fields[0].values;
+  };
+  std::vector<std::function<void()>> tasks;
+  for (const MetricInfo& info : table) {
+    tasks.push_back([&] {
+      MetricAccumulator acc(info);
+      const std::vector<double>& v = values(info.metric);
+      for (size_t h = 0; h < in_range.size(); ++h)
+        if (in_range[h]) acc.add(v[h]);
+      report.stats[static_cast<size_t>(info.metric)] = acc.stats();
+    });
   }
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (!hex_nodes_in_range(mesh, h)) continue;
-    for (size_t m = 0; m < table.size(); ++m) acc[m].add(fields[m].values[h]);
-    report.scaled_jacobian_histogram.add(fields[sj_field].values[h]);
-    report.shape_histogram.add(fields[shape_field].values[h]);
-    ++report.hexes;
+  for (auto [metric, histogram] :
+       {std::pair(Metric::kScaledJacobian, &report.scaled_jacobian_histogram),
+        std::pair(Metric::kShape, &report.shape_histogram)}) {
+    tasks.push_back([&, metric = metric, histogram = histogram] {
+      const std::vector<double>& v = values(metric);
+      for (size_t h = 0; h < in_range.size(); ++h)
+        if (in_range[h]) histogram->add(v[h]);
+    });
   }
-  for (size_t m = 0; m < table.size(); ++m)
-    report.stats[static_cast<size_t>(table[m].metric)] = acc[m].stats();
+  parallel_tasks(threads, tasks);
+  for (uint8_t counted : in_range) report.hexes += counted;
   return report;
 }
 
 }  // namespace
 
-MeshQuality mesh_quality(const HexMesh& mesh) {
+MeshQuality mesh_quality(const HexMesh& mesh, int threads) {
   const std::vector<MetricInfo>& table = metric_table();
   MeshQuality out;
   for (const MetricInfo& info : table) {
@@ -45,13 +58,17 @@ MeshQuality mesh_quality(const HexMesh& mesh) {
          false});
   }
   out.validity.assign(mesh.num_hexes(), HexValidity{});
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (!hex_nodes_in_range(mesh, h)) continue;
-    const HexQuality q = hex_quality(mesh.corners(h));
-    for (size_t m = 0; m < table.size(); ++m) out.fields[m].values[h] = q.value(table[m].metric);
-    out.validity[h] = {q.degenerate, q.inverted()};
-  }
-  out.report = report_of(mesh, out.fields);
+  std::vector<uint8_t> in_range(mesh.num_hexes(), 0);
+  parallel_ranges(mesh.num_hexes(), threads, [&](int64_t begin, int64_t end) {
+    for (auto h = static_cast<int32_t>(begin); h < end; ++h) {
+      if (!hex_nodes_in_range(mesh, h)) continue;
+      const HexQuality q = hex_quality(mesh.corners(h));
+      for (size_t m = 0; m < table.size(); ++m) out.fields[m].values[h] = q.value(table[m].metric);
+      out.validity[h] = {q.degenerate, q.inverted()};
+      in_range[h] = 1;
+    }
+  });
+  out.report = report_of(out.fields, in_range, threads);
   return out;
 }
 

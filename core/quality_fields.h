@@ -19,7 +19,8 @@ struct MeshQuality {
   QualityReport report;               // quality_report(mesh)
 };
 
-MeshQuality mesh_quality(const HexMesh& mesh);
+// `threads`: see parallel.h; the result is the same for any count.
+MeshQuality mesh_quality(const HexMesh& mesh, int threads = 1);
 
 // mesh_quality(mesh).fields.
 std::vector<CellField> quality_cell_fields(const HexMesh& mesh);

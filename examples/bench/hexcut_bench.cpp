@@ -48,7 +48,7 @@ const cli::Command kBenchCommand = {
     "bench",
     "benchmark the cutting pipeline",
     "bench [--cells N,N,...] [--cases NAME,...] [--box X0,Y0,Z0,X1,Y1,Z1] [--smooth K]\n"
-    "      [--models DIR] [--json] [--save FILE]",
+    "      [--models DIR] [--threads N] [--json] [--save FILE]",
     "Cuts the block with each case's cutter at each resolution, once with smoothing (K\n"
     "sweeps, the core's default unless --smooth) and once without, each run in a fresh\n"
     "process, and prints the time per stage (export = the .vtu with its cell arrays, which\n"
@@ -62,6 +62,7 @@ const cli::Command kBenchCommand = {
      {"--box", nullptr, "X0,Y0,Z0,X1,Y1,Z1", "the block (default -0.5,...,0.5)"},
      {"--smooth", nullptr, "K", "Laplacian sweeps of the smoothed runs"},
      {"--models", nullptr, "DIR", "folder of the models (default: the shared test models)"},
+     cli::threads_option(),
      {"--json", nullptr, nullptr, "print the runs as a JSON array"},
      {"--save", nullptr, "FILE", "also write that JSON array to FILE"},
      {"--one", nullptr, "CASE", "run one cut in this process and print its JSON (internal)"}},
@@ -74,6 +75,7 @@ struct Settings {
   std::vector<double> box = {-0.5, -0.5, -0.5, 0.5, 0.5, 0.5};
   int64_t smooth = CutOptions().smooth_iterations;
   std::string models = HEXCUT_MODELS_DIR;
+  int32_t threads = 1;
 };
 
 const Case* find_case(const std::string& name) {
@@ -103,6 +105,9 @@ Result<Settings> settings_from_args(const cli::Args& args) {
     s.smooth = static_cast<int64_t>(n);
   }
   if (const std::string* models = args.value("--models")) s.models = *models;
+  auto threads = cli::parse_threads(args);
+  if (!threads) return threads.status();
+  s.threads = threads.value();
   std::string names = "cylinder,two_cylinders,torus,sphere";
   if (const std::string* cases = args.value("--cases")) names = *cases;
   std::istringstream list(names);
@@ -162,6 +167,7 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
   options.cells = cells;
   options.keep = c.keep;
   options.smooth_iterations = static_cast<int32_t>(smooth);
+  options.threads = s.threads;
   CpuStages cpu;
   auto result = cut(set->surfaces, options, [&cpu](const std::string& stage, double) {
     cpu.report(stage);
@@ -172,7 +178,8 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
   const int64_t peak_cut = peak_resident_bytes();
   cpu.report("export");
   const auto export_start = Clock::now();
-  const std::string vtu = write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended);
+  const std::string vtu =
+      write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended, s.threads);
   const double export_seconds = seconds_since(export_start);
   cpu.report("");
   const double wall = seconds_since(start);
@@ -194,6 +201,7 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
               {"keep", keep_name(c.keep)},
               {"cells", cells},
               {"smooth", smooth},
+              {"threads", s.threads},
               {"grid", {st.nx, st.ny, st.nz}},
               {"grid_hexes", st.grid_hexes},
               {"hexes", st.final_hexes},
@@ -230,7 +238,8 @@ Result<json> run_child(const Case& c, int64_t cells, int64_t smooth, const Setti
                 s.box[2], s.box[3], s.box[4], s.box[5]);
   const std::string command = shell_quote(self_path()) + " --one " + c.name + " --cells " +
                               std::to_string(cells) + " --smooth " + std::to_string(smooth) +
-                              " --box " + box + " --models " + shell_quote(s.models);
+                              " --box " + box + " --models " + shell_quote(s.models) +
+                              " --threads " + std::to_string(s.threads);
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return Status::error("cannot start " + command);
   std::string out;
@@ -256,7 +265,8 @@ void print_table(const json& runs) {
                 r["peak_bytes"].get<double>() / 1e6, r["bytes_per_hex"].get<double>(),
                 r["valid"].get<bool>() ? "" : "  INVALID");
   }
-  std::printf("(hex = grid cell; time and memory of one process per row)\n");
+  std::printf("(hex = grid cell; time and memory of one process per row; %d thread(s))\n",
+              runs.empty() ? 1 : runs[0]["threads"].get<int>());
 }
 
 int fail(const std::string& message) {

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/parallel.h"
+
 namespace hexcut::cli {
 namespace {
 
@@ -125,6 +127,23 @@ Result<std::vector<int64_t>> parse_positive_ints(const std::string& option, cons
   }
   if (Status s = check_count(option, values.size(), counts); !s) return s;
   return values;
+}
+
+Result<int32_t> parse_threads(const Args& args) {
+  const std::string* text = args.value("--threads");
+  if (!text) return 1;
+  if (*text == "0") return hardware_threads();
+  auto n = parse_positive_ints("--threads", *text, {1});
+  if (!n) return n.status();
+  if (n.value()[0] > kMaxThreads)
+    return Status::error("--threads: at most " + std::to_string(kMaxThreads));
+  return static_cast<int32_t>(n.value()[0]);
+}
+
+OptionSpec threads_option() {
+  return {"--threads", nullptr, "N",
+          "threads of the check, the quality and the file writer (default 1; 0: one per "
+          "hardware thread); the result is the same for any N"};
 }
 
 Status check_output_path(const std::string& path) {

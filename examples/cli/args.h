@@ -64,6 +64,11 @@ Result<std::vector<double>> parse_numbers(const std::string& option, const std::
 Result<std::vector<int64_t>> parse_positive_ints(const std::string& option, const std::string& text,
                                                  const std::vector<size_t>& counts);
 
+// The value of --threads: 1 when not given, 0 for one per hardware thread.
+Result<int32_t> parse_threads(const Args& args);
+// Its entry in a command's option table.
+OptionSpec threads_option();
+
 // Fails, naming the path, when `path` cannot be created: its directory is missing or not
 // writable, or a directory stands in its place. For checks before long work; creates nothing.
 Status check_output_path(const std::string& path);

@@ -55,6 +55,9 @@ Result<CutOptions> options_from_args(const Args& args) {
     options.crease_degrees = a.value()[0];
   }
   options.buffer = !args.flag("--no-buffer");
+  auto threads = parse_threads(args);
+  if (!threads) return threads.status();
+  options.threads = threads.value();
   return options;
 }
 
@@ -78,7 +81,7 @@ int run_cut(const Args& args) {
   }
   auto result = cut(cutters, options.value());
   if (!result) return input_error(args.command(), result.message());
-  if (Status s = write_vtk_file(*out, result->mesh, result->cell_fields); !s)
+  if (Status s = write_vtk_file(*out, result->mesh, result->cell_fields, options->threads); !s)
     return input_error(args.command(), s.message());
 
   if (args.flag("--json")) {
@@ -103,8 +106,8 @@ const Command kCutCommand = {
     "cut",
     "cut a structured hex grid with cutting surfaces (the mesh-cutting pipeline)",
     "cut CUTTER.glb|.gltf|.stl... [--box X0,Y0,Z0,X1,Y1,Z1 | --margin CELLS] [--cells N]\n"
-    "      [--keep outside|inside|all] [--no-buffer] [--smooth ITERATIONS] -o OUT.vtk|OUT.vtu "
-    "[--json]",
+    "      [--keep outside|inside|all] [--no-buffer] [--smooth ITERATIONS] [--threads N]\n"
+    "      -o OUT.vtk|OUT.vtu [--json]",
     "Meshes the box (default: the cutters' bounding box plus --margin cells, 2 by default)\n"
     "with --cells cells (40 by default) along its longest side, fits the grid to every\n"
     "surface of every cutter file (closed surfaces form a union; open ones split the block),\n"
@@ -122,6 +125,7 @@ const Command kCutCommand = {
      {"--smooth", nullptr, "ITERATIONS", "Laplacian sweeps before optimisation (0: none)"},
      {"--crease-angle", nullptr, "DEGREES",
       "cutter edges sharper than this become feature curves (default 180: none)"},
+     threads_option(),
      {"--output", "-o", "FILE", "the .vtk (legacy binary) or .vtu (XML) to write"},
      {"--json", nullptr, nullptr, "the report as one JSON document on stdout"}},
     run_cut,

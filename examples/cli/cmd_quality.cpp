@@ -5,6 +5,7 @@
 
 #include "core/mesh_check.h"
 #include "core/quality.h"
+#include "core/quality_fields.h"
 #include "core/utf8.h"
 #include "core/vtk_io.h"
 #include "examples/cli/commands.h"
@@ -19,12 +20,25 @@ std::map<int32_t, int64_t> hexes_per_region(const HexMesh& mesh) {
 }
 
 int run_quality(const Args& args) {
+  auto threads = parse_threads(args);
+  if (!threads) return usage_error(args.command(), threads.message());
   const std::string& path = args.positionals()[0];
   auto input = read_vtk_file(path);
   if (!input) return input_error(args.command(), input.message());
   const HexMesh& mesh = input->mesh;
-  const QualityReport quality = quality_report(mesh);
-  const CheckReport check = check_mesh(mesh);
+  CheckOptions options;
+  options.threads = threads.value();
+  MeshQuality evaluated;
+  const CheckReport check = check_mesh(
+      mesh,
+      [&]() -> const std::vector<HexValidity>& {
+        evaluated = mesh_quality(mesh, options.threads);
+        return evaluated.validity;
+      },
+      options);
+  // The check asks for the validity unless the arrays are malformed or hold no hex.
+  if (evaluated.fields.empty()) evaluated = mesh_quality(mesh, options.threads);
+  const QualityReport& quality = evaluated.report;
   const auto regions = hexes_per_region(mesh);
 
   if (args.flag("--json")) {
@@ -65,7 +79,7 @@ int run_quality(const Args& args) {
 const Command kQualityCommand = {
     "quality",
     "quality table and validity check of a hex mesh",
-    "quality MESH.vtk|MESH.vtu [--json]",
+    "quality MESH.vtk|MESH.vtu [--threads N] [--json]",
     "Reads a legacy .vtk or XML .vtu unstructured grid (hexahedra only; other cells are\n"
     "skipped with a note) and prints the quality table (average, standard deviation,\n"
     "minimum and maximum per metric, the paper's shape and scaled Jacobian first), the\n"
@@ -73,7 +87,8 @@ const Command kQualityCommand = {
     "invalid.",
     1,
     1,
-    {{"--json", nullptr, nullptr, "one JSON document with the same figures on stdout"}},
+    {threads_option(),
+     {"--json", nullptr, nullptr, "one JSON document with the same figures on stdout"}},
     run_quality,
 };
 
