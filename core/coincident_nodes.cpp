@@ -64,17 +64,16 @@ std::vector<CoincidentNode> coincident_nodes(const std::vector<double>& position
   // Buckets by the low bits of the hash, filled in node order (a counting sort): a cell's
   // nodes are those of its bucket with its hash, in ascending order.
   size_t capacity = 16;
-  while (capacity < 2 * nodes.size()) capacity *= 2;
+  while (capacity < nodes.size()) capacity *= 2;
   const uint64_t mask = capacity - 1;
+  // offsets[b] counts up to the end of bucket b, then (filled from the last node down) back
+  // to its start; offsets[capacity] stays the end of the last bucket.
   std::vector<int32_t> offsets(capacity + 1, 0);
-  for (uint64_t h : hashes) ++offsets[(h & mask) + 1];
+  for (uint64_t h : hashes) ++offsets[h & mask];
   for (size_t b = 0; b < capacity; ++b) offsets[b + 1] += offsets[b];
   std::vector<CellEntry> entries(nodes.size());
-  {
-    std::vector<int32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (size_t k = 0; k < nodes.size(); ++k)
-      entries[fill[hashes[k] & mask]++] = {hashes[k], nodes[k], point(nodes[k])};
-  }
+  for (size_t k = nodes.size(); k-- > 0;)
+    entries[--offsets[hashes[k] & mask]] = {hashes[k], nodes[k], point(nodes[k])};
 
   std::vector<CoincidentNode> out;
   const double tol2 = tolerance * tolerance;

@@ -42,13 +42,11 @@ struct VtkMesh {
 // and within int32.
 Status validate_vtk_input(const HexMesh& mesh, const std::vector<CellField>& fields);
 
-// The file's bytes; requires validate_vtk_input(mesh, fields).ok(). `threads` convert the
-// binary arrays (parallel.h); the bytes are the same for any count.
-std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format,
-                      int threads = 1);
+// The file's bytes; requires validate_vtk_input(mesh, fields).ok().
+std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format);
 // ".vtk": legacy binary; ".vtu": XML with raw appended data.
 Status write_vtk_file(const std::string& path, const HexMesh& mesh,
-                      const std::vector<CellField>& fields, int threads = 1);
+                      const std::vector<CellField>& fields);
 
 // `name` is only used in messages (usually the path). Legacy or XML is told by the content.
 Result<VtkMesh> read_vtk(const std::string& bytes, const std::string& name);

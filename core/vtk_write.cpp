@@ -10,7 +10,6 @@
 #include "core/base64.h"
 #include "core/byte_order.h"
 #include "core/file_bytes.h"
-#include "core/parallel.h"
 #include "core/vtk_internal.h"
 #include "core/vtk_io.h"
 
@@ -85,27 +84,23 @@ void store_bytes(int size, const uint64_t* bits, size_t count, char* p) {
   }
 }
 
-// Appends the array's values, each in type_info(a.type).size bytes; the threads convert
-// ranges of whole chunks.
-void append_binary(std::string* out, const OutArray& a, bool big_endian, int threads) {
+// Appends the array's values, each in type_info(a.type).size bytes.
+void append_binary(std::string* out, const OutArray& a, bool big_endian) {
   const int size = type_info(a.type).size;
   const size_t start = out->size();
   out->resize(start + byte_size(a));
   char* p = &(*out)[start];
-  const auto chunks = static_cast<int64_t>((a.size + kChunk - 1) / kChunk);
-  parallel_ranges(chunks, threads, [&](int64_t begin, int64_t end) {
-    uint64_t bits[kChunk];
-    for (auto c = static_cast<size_t>(begin); c < static_cast<size_t>(end); ++c) {
-      const size_t first = c * kChunk, count = std::min(kChunk, a.size - first);
-      a.fill(first, count, bits);
-      char* at = p + first * size;
-      if (big_endian) {
-        store_bytes<true>(size, bits, count, at);
-      } else {
-        store_bytes<false>(size, bits, count, at);
-      }
+  uint64_t bits[kChunk];
+  for (size_t first = 0; first < a.size; first += kChunk) {
+    const size_t count = std::min(kChunk, a.size - first);
+    a.fill(first, count, bits);
+    char* at = p + first * size;
+    if (big_endian) {
+      store_bytes<true>(size, bits, count, at);
+    } else {
+      store_bytes<false>(size, bits, count, at);
     }
-  });
+  }
 }
 
 // One tuple per line; doubles with 17 significant digits, which read back bit for bit.
@@ -199,8 +194,7 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 
-std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fields, bool binary,
-                         int threads) {
+std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fields, bool binary) {
   const std::string n_hex = std::to_string(mesh.num_hexes());
   const std::vector<OutArray> cell_data = cell_arrays(mesh, fields);
   // Each cell: its node count, then its nodes.
@@ -224,7 +218,7 @@ std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fiel
   auto put = [&](const std::string& header, const OutArray& a) {
     out += header + "\n";
     if (binary) {
-      append_binary(&out, a, /*big_endian=*/true, threads);
+      append_binary(&out, a, /*big_endian=*/true);
       out += "\n";
     } else {
       append_ascii(&out, a);
@@ -242,8 +236,7 @@ std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fiel
   return out;
 }
 
-std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields, bool appended,
-                      int threads) {
+std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields, bool appended) {
   // Appended arrays are only described in the body; their bytes follow it, in this order.
   std::vector<OutArray> data;
   size_t data_size = 0;
@@ -259,7 +252,7 @@ std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields,
     } else {
       std::string block;
       append_bytes(&block, byte_size(a), 8, /*big_endian=*/false);
-      append_binary(&block, a, /*big_endian=*/false, threads);
+      append_binary(&block, a, /*big_endian=*/false);
       body += " format=\"binary\">\n" + indent + "  " + base64_encode(block) + "\n" + indent +
               "</DataArray>\n";
     }
@@ -294,7 +287,7 @@ std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields,
     out += "  <AppendedData encoding=\"raw\">\n   _";
     for (const OutArray& a : data) {
       append_bytes(&out, byte_size(a), 8, /*big_endian=*/false);
-      append_binary(&out, a, /*big_endian=*/false, threads);
+      append_binary(&out, a, /*big_endian=*/false);
     }
     out += "\n  </AppendedData>\n";
   }
@@ -342,23 +335,22 @@ Status validate_vtk_input(const HexMesh& mesh, const std::vector<CellField>& fie
   return Status();
 }
 
-std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format,
-                      int threads) {
+std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format) {
   switch (format) {
     case VtkFormat::kLegacyBinary:
-      return write_legacy(mesh, fields, /*binary=*/true, threads);
+      return write_legacy(mesh, fields, /*binary=*/true);
     case VtkFormat::kLegacyAscii:
-      return write_legacy(mesh, fields, /*binary=*/false, threads);
+      return write_legacy(mesh, fields, /*binary=*/false);
     case VtkFormat::kXmlAppended:
-      return write_xml(mesh, fields, /*appended=*/true, threads);
+      return write_xml(mesh, fields, /*appended=*/true);
     case VtkFormat::kXmlBase64:
-      return write_xml(mesh, fields, /*appended=*/false, threads);
+      return write_xml(mesh, fields, /*appended=*/false);
   }
   return "";
 }
 
 Status write_vtk_file(const std::string& path, const HexMesh& mesh,
-                      const std::vector<CellField>& fields, int threads) {
+                      const std::vector<CellField>& fields) {
   const std::string ext = file_extension(path);
   if (ext != ".vtk" && ext != ".vtu") {
     return Status::error(path + ": unknown mesh file extension '" + ext + "' (use .vtk or .vtu)");
@@ -366,7 +358,7 @@ Status write_vtk_file(const std::string& path, const HexMesh& mesh,
   if (Status s = validate_vtk_input(mesh, fields); !s)
     return Status::error(path + ": " + s.message());
   const VtkFormat format = ext == ".vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended;
-  return write_file_bytes(path, write_vtk(mesh, fields, format, threads));
+  return write_file_bytes(path, write_vtk(mesh, fields, format));
 }
 
 }  // namespace hexcut

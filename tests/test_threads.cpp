@@ -1,5 +1,5 @@
 // Native multithreading (parallel.h) leaves every result as it is: cuts, checks, quality and
-// files with 1, 2 and 3 threads, compared bit for bit.
+// their files with 1, 2 and 3 threads, compared bit for bit.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -34,13 +34,12 @@ void require_same_fields(const std::vector<CellField>& a, const std::vector<Cell
   }
 }
 
-// Every file format of the mesh with its fields, written with `threads`.
-std::vector<std::string> files(const HexMesh& mesh, const std::vector<CellField>& fields,
-                               int threads) {
+// Every file format of the mesh with its fields.
+std::vector<std::string> files(const HexMesh& mesh, const std::vector<CellField>& fields) {
   std::vector<std::string> out;
   for (VtkFormat format : {VtkFormat::kLegacyBinary, VtkFormat::kLegacyAscii,
                            VtkFormat::kXmlAppended, VtkFormat::kXmlBase64})
-    out.push_back(write_vtk(mesh, fields, format, threads));
+    out.push_back(write_vtk(mesh, fields, format));
   return out;
 }
 
@@ -77,7 +76,7 @@ TEST_CASE("threads: a cut with 1, 2 and 3 threads gives the same mesh, reports a
   REQUIRE(one.ok());
   REQUIRE(one->mesh.num_hexes() > 2000);
   REQUIRE(one->check.regions > 1);
-  const std::vector<std::string> one_files = files(one->mesh, one->cell_fields, 1);
+  const std::vector<std::string> one_files = files(one->mesh, one->cell_fields);
   for (int threads : {2, 3}) {
     CAPTURE(threads);
     options.threads = threads;
@@ -89,7 +88,7 @@ TEST_CASE("threads: a cut with 1, 2 and 3 threads gives the same mesh, reports a
     CHECK(to_json(one->check).dump() == to_json(many->check).dump());
     CHECK(to_json(one->quality).dump() == to_json(many->quality).dump());
     require_same_fields(one->cell_fields, many->cell_fields);
-    CHECK(files(many->mesh, many->cell_fields, threads) == one_files);
+    CHECK(files(many->mesh, many->cell_fields) == one_files);
   }
 }
 

@@ -178,8 +178,7 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
   const int64_t peak_cut = peak_resident_bytes();
   cpu.report("export");
   const auto export_start = Clock::now();
-  const std::string vtu =
-      write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended, s.threads);
+  const std::string vtu = write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended);
   const double export_seconds = seconds_since(export_start);
   cpu.report("");
   const double wall = seconds_since(start);

@@ -81,7 +81,7 @@ int run_cut(const Args& args) {
   }
   auto result = cut(cutters, options.value());
   if (!result) return input_error(args.command(), result.message());
-  if (Status s = write_vtk_file(*out, result->mesh, result->cell_fields, options->threads); !s)
+  if (Status s = write_vtk_file(*out, result->mesh, result->cell_fields); !s)
     return input_error(args.command(), s.message());
 
   if (args.flag("--json")) {
