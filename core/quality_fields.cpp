@@ -33,15 +33,15 @@ QualityReport report_of(const std::vector<CellField>& fields, const std::vector<
       report.stats[static_cast<size_t>(info.metric)] = acc.stats();
     });
   }
-  for (auto [metric, histogram] :
-       {std::pair(Metric::kScaledJacobian, &report.scaled_jacobian_histogram),
-        std::pair(Metric::kShape, &report.shape_histogram)}) {
-    tasks.push_back([&, metric = metric, histogram = histogram] {
+  auto fill = [&](Metric metric, Histogram* histogram) {
+    tasks.push_back([&, metric, histogram] {
       const std::vector<double>& v = values(metric);
       for (size_t h = 0; h < in_range.size(); ++h)
         if (in_range[h]) histogram->add(v[h]);
     });
-  }
+  };
+  fill(Metric::kScaledJacobian, &report.scaled_jacobian_histogram);
+  fill(Metric::kShape, &report.shape_histogram);
   parallel_tasks(threads, tasks);
   for (uint8_t counted : in_range) report.hexes += counted;
   return report;
