@@ -9,7 +9,8 @@ namespace hexcut {
 namespace {
 
 // The statistics of the values of the hexes in range, in hex order as quality_report streams
-// them (each accumulator on its own, so they may run side by side).
+// them. The 7 accumulators and 2 histograms are split into one group per thread; a group
+// updates its members hex by hex, so their dependency chains (a division per value) overlap.
 QualityReport report_of(const std::vector<CellField>& fields, const std::vector<uint8_t>& in_range,
                         int threads) {
   const std::vector<MetricInfo>& table = metric_table();
@@ -18,31 +19,32 @@ QualityReport report_of(const std::vector<CellField>& fields, const std::vector<
   QualityReport report;
   report.scaled_jacobian_histogram = make_histogram(sj.full_min, sj.full_max, kReportHistogramBins);
   report.shape_histogram = make_histogram(shape.full_min, shape.full_max, kReportHistogramBins);
-  auto values = [&](Metric metric) -> const std::vector<double>& {
-    for (size_t m = 0; m < table.size(); ++m)
-      if (table[m].metric == metric) return fields[m].values;
-    return fields[0].values;
-  };
-  std::vector<std::function<void()>> tasks;
-  for (const MetricInfo& info : table) {
-    tasks.push_back([&] {
-      MetricAccumulator acc(info);
-      const std::vector<double>& v = values(info.metric);
-      for (size_t h = 0; h < in_range.size(); ++h)
-        if (in_range[h]) acc.add(v[h]);
-      report.stats[static_cast<size_t>(info.metric)] = acc.stats();
-    });
+  std::vector<MetricAccumulator> acc;
+  std::vector<const double*> values;  // per accumulator, then per histogram
+  for (size_t m = 0; m < table.size(); ++m) {
+    acc.emplace_back(table[m]);
+    values.push_back(fields[m].values.data());
   }
-  auto fill = [&](Metric metric, Histogram* histogram) {
-    tasks.push_back([&, metric, histogram] {
-      const std::vector<double>& v = values(metric);
-      for (size_t h = 0; h < in_range.size(); ++h)
-        if (in_range[h]) histogram->add(v[h]);
-    });
-  };
-  fill(Metric::kScaledJacobian, &report.scaled_jacobian_histogram);
-  fill(Metric::kShape, &report.shape_histogram);
-  parallel_tasks(threads, tasks);
+  Histogram* histograms[2] = {&report.scaled_jacobian_histogram, &report.shape_histogram};
+  for (Metric metric : {Metric::kScaledJacobian, Metric::kShape}) {
+    for (size_t m = 0; m < table.size(); ++m)
+      if (table[m].metric == metric) values.push_back(fields[m].values.data());
+  }
+  const auto n_acc = static_cast<int64_t>(acc.size());
+  parallel_ranges(static_cast<int64_t>(values.size()), threads, [&](int64_t first, int64_t last) {
+    for (size_t h = 0; h < in_range.size(); ++h) {
+      if (!in_range[h]) continue;
+      for (int64_t k = first; k < last; ++k) {
+        if (k < n_acc) {
+          acc[k].add(values[k][h]);
+        } else {
+          histograms[k - n_acc]->add(values[k][h]);
+        }
+      }
+    }
+  });
+  for (size_t m = 0; m < table.size(); ++m)
+    report.stats[static_cast<size_t>(table[m].metric)] = acc[m].stats();
   for (uint8_t counted : in_range) report.hexes += counted;
   return report;
 }
