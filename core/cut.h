@@ -13,6 +13,7 @@
 #include "core/status.h"
 #include "core/tri_surface.h"
 #include "core/vec.h"
+#include "core/vtk_io.h"
 
 namespace hexcut {
 
@@ -33,6 +34,9 @@ struct CutOptions {
   double crease_degrees = 180.0;
   // A cut whose estimated memory exceeds this is refused before anything is allocated.
   double memory_limit_bytes = 8e9;
+  // Threads of the check and the quality evaluation (parallel.h; 1 in WebAssembly whatever
+  // this says). The result is the same for any count.
+  int32_t threads = 1;
 };
 
 // Called between and during stages with the stage name and the fraction done (0..1).
@@ -65,6 +69,8 @@ struct CutResult {
   HexMesh mesh;
   CheckReport check;      // validity of `mesh`
   QualityReport quality;  // its quality statistics
+  // The cell arrays written with `mesh` (cut_cell_fields), evaluated with the check.
+  std::vector<CellField> cell_fields;
   CutStats stats;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;

@@ -6,6 +6,7 @@
 
 #include "core/coincident_nodes.h"
 #include "core/mesh_topology.h"
+#include "core/parallel.h"
 #include "core/quad_surface_check.h"
 #include "core/quality_metrics.h"
 
@@ -51,12 +52,20 @@ bool opposed(const HexMesh& mesh, const QuadFace& f) {
 
 int64_t count_regions(const HexMesh& mesh, bool regions_ok) {
   if (!regions_ok) return 1;
+  // Region ids are usually a few small codes: flags over their range, else a sort.
+  const auto [lo, hi] = std::minmax_element(mesh.hex_region.begin(), mesh.hex_region.end());
+  const int64_t span = int64_t{*hi} - *lo + 1;
+  if (span <= 2 * int64_t{mesh.num_hexes()} + 64) {
+    std::vector<uint8_t> seen(span, 0);
+    for (int32_t id : mesh.hex_region) seen[id - *lo] = 1;
+    return std::count(seen.begin(), seen.end(), 1);
+  }
   std::vector<int32_t> ids = mesh.hex_region;
   std::sort(ids.begin(), ids.end());
   return std::unique(ids.begin(), ids.end()) - ids.begin();
 }
 
-void check_hexes(const HexMesh& mesh, CheckReport& r) {
+void check_hexes(const HexMesh& mesh, const std::vector<HexValidity>& validity, CheckReport& r) {
   Offenders out_of_range, repeated, degenerate, inverted;
   for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
     const int32_t* v = mesh.hex(h);
@@ -70,7 +79,7 @@ void check_hexes(const HexMesh& mesh, CheckReport& r) {
         break;
       }
     }
-    const HexValidity q = hex_validity(mesh.corners(h));
+    const HexValidity& q = validity[h];
     if (q.degenerate) degenerate.add(h);
     if (q.inverted) inverted.add(h);
   }
@@ -89,30 +98,41 @@ void check_hexes(const HexMesh& mesh, CheckReport& r) {
          "inverted hexes (a corner or the centre Jacobian is <= 0)", std::move(inverted));
 }
 
+void check_duplicates(const HexMesh& mesh, CheckReport& r) {
+  Offenders duplicates;
+  for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
+  report(r, "duplicate_hex", Severity::kError,
+         "hexes using the same 8 nodes as a hex of smaller id", std::move(duplicates));
+}
+
 void check_faces(const HexMesh& mesh, const CheckOptions& options, CheckReport& r) {
-  const MeshFaces faces = build_faces(mesh, FaceScope::kWhole);
+  const bool per_region = options.per_region && r.regions > 1;
   Offenders overused, misoriented;
-  for (const OverusedFace& f : faces.overused) {
-    ++overused.count;
-    for (int32_t h : f.hexes) {
-      if (overused.ids.size() < kMaxFindingIds) overused.ids.push_back(h);
-    }
-  }
-  for (const QuadFace& f : faces.faces) {
-    if (f.boundary()) continue;
-    ++r.interior_faces;
-    if (!opposed(mesh, f)) misoriented.add_pair(f.hex[0], f.hex[1]);
-  }
-  r.boundary_quads = faces.num_boundary();
+  BoundaryQuads quads;  // of the whole mesh, unless per region
+  visit_faces(
+      mesh, FaceScope::kWhole,
+      [&](const QuadFace& f) {
+        if (f.boundary()) {
+          ++r.boundary_quads;
+          if (!per_region) quads.add(f);
+        } else {
+          ++r.interior_faces;
+          if (!opposed(mesh, f)) misoriented.add_pair(f.hex[0], f.hex[1]);
+        }
+      },
+      [&](OverusedFace&& f) {
+        ++overused.count;
+        for (int32_t h : f.hexes) {
+          if (overused.ids.size() < kMaxFindingIds) overused.ids.push_back(h);
+        }
+      });
   report(r, "face_in_more_than_two_hexes", Severity::kError,
          "faces used by more than two hexes (ids: their hexes)", std::move(overused));
   report(r, "misoriented_interior_face", Severity::kError,
          "interior faces used with the same orientation by both hexes (ids: hex pairs)",
          std::move(misoriented));
 
-  const bool per_region = options.per_region && r.regions > 1;
-  const BoundaryQuads quads =
-      per_region ? boundary_quads(mesh, FaceScope::kPerRegion) : boundary_quads(faces);
+  if (per_region) quads = boundary_quads(mesh, FaceScope::kPerRegion);
   std::vector<int32_t> patch;
   if (per_region) {
     for (int32_t h : quads.hexes) patch.push_back(mesh.hex_region[h]);
@@ -181,6 +201,20 @@ const CheckFinding* CheckReport::find(const std::string& kind) const {
 }
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options) {
+  std::vector<HexValidity> validity;
+  return check_mesh(
+      mesh,
+      [&]() -> const std::vector<HexValidity>& {
+        validity.resize(mesh.num_hexes());
+        for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+          if (hex_nodes_in_range(mesh, h)) validity[h] = hex_validity(mesh.corners(h));
+        return validity;
+      },
+      options);
+}
+
+CheckReport check_mesh(const HexMesh& mesh, const HexValidityFn& validity,
+                       const CheckOptions& options) {
   CheckReport r;
   r.hexes = mesh.num_hexes();
   r.nodes = mesh.num_nodes();
@@ -207,13 +241,25 @@ CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options) {
   }
   r.regions = count_regions(mesh, regions_ok);
 
-  check_hexes(mesh, r);
-  Offenders duplicates;
-  for (int32_t h : duplicate_hexes(mesh)) duplicates.add(h);
-  report(r, "duplicate_hex", Severity::kError,
-         "hexes using the same 8 nodes as a hex of smaller id", std::move(duplicates));
-  if (!r.find("node_id_out_of_range")) check_faces(mesh, options, r);
-  check_nodes(mesh, options, r);
+  // The topology first, its findings listed after those of the hexes: duplicates, faces,
+  // nodes, each task into a report of its own.
+  bool ids_in_range = true;
+  for (int32_t h = 0; h < mesh.num_hexes() && ids_in_range; ++h)
+    ids_in_range = hex_nodes_in_range(mesh, h);
+  CheckReport no_findings = r;
+  no_findings.findings.clear();
+  std::vector<CheckReport> parts(3, no_findings);
+  parallel_tasks(options.threads, {[&] { check_duplicates(mesh, parts[0]); },
+                                   [&] {
+                                     if (ids_in_range) check_faces(mesh, options, parts[1]);
+                                   },
+                                   [&] { check_nodes(mesh, options, parts[2]); }});
+
+  check_hexes(mesh, validity(), r);
+  r.boundary_quads = parts[1].boundary_quads;
+  r.interior_faces = parts[1].interior_faces;
+  for (CheckReport& part : parts)
+    for (CheckFinding& f : part.findings) r.findings.push_back(std::move(f));
   return r;
 }
 

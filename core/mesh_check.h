@@ -15,11 +15,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "core/quality_metrics.h"
 
 namespace hexcut {
 
@@ -51,9 +53,16 @@ struct CheckReport {
 struct CheckOptions {
   bool per_region = true;
   double coincident_tolerance = 1e-9;  // relative to the bounding-box diagonal of the nodes
+  int threads = 1;  // the face, duplicate and node checks side by side (parallel.h)
 };
 
 CheckReport check_mesh(const HexMesh& mesh, const CheckOptions& options = {});
+// The same with each hex's hex_validity given by `validity`, which is called once, after the
+// topology checks have freed their scratch memory: a caller that evaluates every hex anyway
+// (mesh_quality) does it there, and its arrays reuse that memory instead of adding to it.
+using HexValidityFn = std::function<const std::vector<HexValidity>&()>;
+CheckReport check_mesh(const HexMesh& mesh, const HexValidityFn& validity,
+                       const CheckOptions& options = {});
 
 nlohmann::json to_json(const CheckReport& report);
 // A few lines: the verdict and counts, then one line per finding.
