@@ -37,6 +37,9 @@ add_library(hexcut_core
   union_boundary.cpp
   grid_field.cpp
   mesh_smooth.cpp
+  smoother.cpp
+  smoother_patch.cpp
+  smoother_search.cpp
   node_energy.cpp
   mesh_volume.cpp
   node_constraint.cpp
