@@ -1,7 +1,6 @@
 #include "core/mesh_topology.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/node_set_groups.h"
 
@@ -21,10 +20,6 @@ std::array<int32_t, 4> hex_face_nodes(const HexMesh& mesh, int32_t hex, int loca
   const int32_t* v = mesh.hex(hex);
   const int* f = kHexFaces[local_face];
   return {v[f[0]], v[f[1]], v[f[2]], v[f[3]]};
-}
-
-int64_t MeshFaces::num_boundary() const {
-  return std::count_if(faces.begin(), faces.end(), [](const QuadFace& f) { return f.boundary(); });
 }
 
 void visit_faces(const HexMesh& mesh, FaceScope scope,
@@ -57,18 +52,6 @@ void visit_faces(const HexMesh& mesh, FaceScope scope,
                          f.local_face[1] = static_cast<int8_t>(n == 2 ? first[1].item % 6 : -1);
                          face(f);
                        });
-}
-
-MeshFaces build_faces(const HexMesh& mesh, FaceScope scope) {
-  MeshFaces out;
-  // Three faces per hex plus half the boundary quads, which a block of n^3 hexes has 6 n^2
-  // of: room for four times that, since outgrowing the reservation would double the vector.
-  const double hexes = static_cast<double>(mesh.num_hexes());
-  out.faces.reserve(static_cast<size_t>(3 * hexes + 12 * std::cbrt(hexes * hexes)) + 64);
-  visit_faces(
-      mesh, scope, [&](const QuadFace& f) { out.faces.push_back(f); },
-      [&](OverusedFace&& o) { out.overused.push_back(std::move(o)); });
-  return out;
 }
 
 void BoundaryQuads::add(const QuadFace& f) {

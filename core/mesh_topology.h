@@ -36,16 +36,9 @@ struct OverusedFace {
   std::vector<int32_t> hexes;    // every hex using it, ascending
 };
 
-struct MeshFaces {
-  std::vector<QuadFace> faces;         // faces used by one or two hexes
-  std::vector<OverusedFace> overused;  // not in `faces`
-  int64_t num_boundary() const;
-};
-
-// Faces ordered by their smallest node id, then by key: deterministic for a given mesh.
-MeshFaces build_faces(const HexMesh& mesh, FaceScope scope = FaceScope::kWhole);
-// The faces of build_faces in its order, one at a time (without holding them all): `face` for
-// each face used by one or two hexes, `overused` for each of the others.
+// The faces of the mesh one at a time (without holding them all), ordered by their smallest
+// node id, then by key (deterministic for a given mesh): `face` for each face used by one or
+// two hexes, `overused` for each of the others.
 void visit_faces(const HexMesh& mesh, FaceScope scope,
                  const std::function<void(const QuadFace&)>& face,
                  const std::function<void(OverusedFace&&)>& overused);

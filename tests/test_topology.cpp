@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <numeric>
 
@@ -26,11 +27,29 @@ Vec3 quad_normal(const HexMesh& mesh, const std::array<int32_t, 4>& q) {
   return (c - a).cross(d - b);
 }
 
+// Every face visit_faces gives, in its order.
+struct Faces {
+  std::vector<QuadFace> faces;         // used by one or two hexes
+  std::vector<OverusedFace> overused;  // not in `faces`
+  int64_t num_boundary() const {
+    return std::count_if(faces.begin(), faces.end(),
+                         [](const QuadFace& f) { return f.boundary(); });
+  }
+};
+
+Faces build_faces(const HexMesh& mesh, FaceScope scope = FaceScope::kWhole) {
+  Faces out;
+  visit_faces(
+      mesh, scope, [&](const QuadFace& f) { out.faces.push_back(f); },
+      [&](OverusedFace&& o) { out.overused.push_back(std::move(o)); });
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("topology: faces of a 3x3x3 grid") {
   const HexMesh mesh = grid(3);
-  const MeshFaces faces = build_faces(mesh);
+  const Faces faces = build_faces(mesh);
   CHECK(faces.overused.empty());
   // 3 directions x 2 interior planes x 9 faces interior; 6 sides x 9 faces on the boundary.
   CHECK(faces.faces.size() == 108);
@@ -71,8 +90,8 @@ TEST_CASE("topology: per-region faces split at region interfaces") {
   HexMesh mesh = grid(3);
   // The bottom layer of cells (k = 0, the first 9 hexes) is region 1.
   for (int32_t h = 0; h < 9; ++h) mesh.hex_region[h] = 1;
-  const MeshFaces whole = build_faces(mesh, FaceScope::kWhole);
-  const MeshFaces per_region = build_faces(mesh, FaceScope::kPerRegion);
+  const Faces whole = build_faces(mesh, FaceScope::kWhole);
+  const Faces per_region = build_faces(mesh, FaceScope::kPerRegion);
   CHECK(whole.num_boundary() == 54);
   // The 9 interface faces become a boundary face of each side.
   CHECK(per_region.num_boundary() == 54 + 18);
@@ -106,7 +125,7 @@ TEST_CASE("topology: a face in three hexes is overused, not a face") {
     mesh.hex_verts.insert(mesh.hex_verts.end(), h.begin(), h.end());
     mesh.hex_region.push_back(0);
   }
-  const MeshFaces faces = build_faces(mesh);
+  const Faces faces = build_faces(mesh);
   REQUIRE(faces.overused.size() == 1);
   CHECK(faces.overused[0].nodes == std::array<int32_t, 4>{0, 1, 2, 3});
   CHECK(faces.overused[0].hexes == std::vector<int32_t>{0, 1, 2});
