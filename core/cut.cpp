@@ -15,6 +15,7 @@
 #include "core/grid_field.h"
 #include "core/mesh_smooth.h"
 #include "core/projection_surfaces.h"
+#include "core/quality_fields.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
 #include "core/union_boundary.h"
@@ -239,18 +240,10 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   if (!report("check", 0)) return Status::error("cancelled");
   result.mesh = std::move(fitted.mesh);
-  MeshQuality quality;
-  CheckOptions check_options;
-  check_options.threads = options.threads;
-  result.check = check_mesh(
-      result.mesh,
-      [&]() -> const std::vector<HexValidity>& {
-        quality = mesh_quality(result.mesh, options.threads);
-        return quality.validity;
-      },
-      check_options);
-  result.quality = quality.report;
-  result.cell_fields = cut_cell_fields(std::move(quality));
+  CheckedQuality checked = check_with_quality(result.mesh, options.threads);
+  result.check = std::move(checked.check);
+  result.quality = checked.quality.report;
+  result.cell_fields = cut_cell_fields(std::move(checked.quality));
   result.stats.final_hexes = result.mesh.num_hexes();
   result.stats.final_nodes = result.mesh.num_nodes();
   clock.end("check");

@@ -78,4 +78,22 @@ std::vector<CellField> quality_cell_fields(const HexMesh& mesh) {
   return std::move(mesh_quality(mesh).fields);
 }
 
+CheckedQuality check_with_quality(const HexMesh& mesh, int threads) {
+  CheckedQuality out;
+  CheckOptions options;
+  options.threads = threads;
+  bool evaluated = false;
+  out.check = check_mesh(
+      mesh,
+      [&]() -> const std::vector<HexValidity>& {
+        out.quality = mesh_quality(mesh, threads);
+        evaluated = true;
+        return out.quality.validity;
+      },
+      options);
+  // The check asks for the validity unless the arrays are malformed or hold no hex.
+  if (!evaluated) out.quality = mesh_quality(mesh, threads);
+  return out;
+}
+
 }  // namespace hexcut

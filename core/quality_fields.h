@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/hex_mesh.h"
+#include "core/mesh_check.h"
 #include "core/quality.h"
 #include "core/quality_metrics.h"
 #include "core/vtk_io.h"
@@ -24,5 +25,14 @@ MeshQuality mesh_quality(const HexMesh& mesh, int threads = 1);
 
 // mesh_quality(mesh).fields.
 std::vector<CellField> quality_cell_fields(const HexMesh& mesh);
+
+// The validity check of the mesh and the quality of its hexes, each hex evaluated once: the
+// check takes its validity from mesh_quality, which runs after the topology checks have freed
+// their scratch memory, so that its arrays reuse it.
+struct CheckedQuality {
+  CheckReport check;
+  MeshQuality quality;
+};
+CheckedQuality check_with_quality(const HexMesh& mesh, int threads = 1);
 
 }  // namespace hexcut

@@ -26,19 +26,9 @@ int run_quality(const Args& args) {
   auto input = read_vtk_file(path);
   if (!input) return input_error(args.command(), input.message());
   const HexMesh& mesh = input->mesh;
-  CheckOptions options;
-  options.threads = threads.value();
-  MeshQuality evaluated;
-  const CheckReport check = check_mesh(
-      mesh,
-      [&]() -> const std::vector<HexValidity>& {
-        evaluated = mesh_quality(mesh, options.threads);
-        return evaluated.validity;
-      },
-      options);
-  // The check asks for the validity unless the arrays are malformed or hold no hex.
-  if (evaluated.fields.empty()) evaluated = mesh_quality(mesh, options.threads);
-  const QualityReport& quality = evaluated.report;
+  const CheckedQuality checked = check_with_quality(mesh, threads.value());
+  const CheckReport& check = checked.check;
+  const QualityReport& quality = checked.quality.report;
   const auto regions = hexes_per_region(mesh);
 
   if (args.flag("--json")) {
