@@ -17,15 +17,22 @@
 namespace hexcut {
 
 struct FrameEnergy {
-  double value = 0;        // +infinity for a frame with det <= 0 when delta is 0
-  double det = 0;          // det(J), unregularised
-  Vec3 gradient{0, 0, 0};  // d value / d x, for a node x entering column i of J as g[i] * x
+  double value = 0;             // +infinity for a frame with det <= 0 when delta is 0
+  double det = 0;               // det(J), unregularised
+  Vec3 gradient{0, 0, 0};       // d value / d x, for a node x entering column i of J as g[i] * x
+  Mat3 hessian = Mat3::Zero();  // d^2 value / d x^2 (only where asked for)
 };
+
+enum class EnergyDerivatives { kNone, kGradient, kHessian };
 
 // With F = |J|^2 and r = sqrt(d^2 + 4 delta^2): value = F^3 / (27 h^2) and
 // d value / dJ = value * (6 J / F - 2 cof(J) / r), since dh/dd = h / r; contracted with g it
-// is the derivative along the node. Inline: the smoother evaluates it in its innermost loop.
-template <bool kGradient>
+// is the derivative along the node: value * (6 u / F - 2 w / r) with u = J g, w = cof(J) g.
+// The determinant is affine in the node (x enters each column at most linearly and
+// x . (x cross y) = 0), so w is constant along it, and the second derivative is
+// gradient gradient^T / value + value (6 |g|^2 / F I - 12 u u^T / F^2 + 2 d w w^T / r^3).
+// Inline: the smoother evaluates it in its innermost loop.
+template <EnergyDerivatives kDerivatives>
 inline FrameEnergy frame_energy_impl(const Vec3& a, const Vec3& b, const Vec3& c, double delta,
                                      const Vec3& g) {
   FrameEnergy e;
@@ -40,21 +47,28 @@ inline FrameEnergy frame_energy_impl(const Vec3& a, const Vec3& b, const Vec3& c
     return e;
   }
   e.value = f * f * f / (27 * h * h);
-  if (kGradient) {
-    const Vec3 jg = g[0] * a + g[1] * b + g[2] * c;
-    const Vec3 cofg = g[0] * bc + g[1] * c.cross(a) + g[2] * a.cross(b);
-    e.gradient = e.value * ((6 / f) * jg - (2 / r) * cofg);
-  }
+  if (kDerivatives == EnergyDerivatives::kNone) return e;
+  const Vec3 u = g[0] * a + g[1] * b + g[2] * c;
+  const Vec3 w = g[0] * bc + g[1] * c.cross(a) + g[2] * a.cross(b);
+  e.gradient = e.value * ((6 / f) * u - (2 / r) * w);
+  if (kDerivatives == EnergyDerivatives::kHessian)
+    e.hessian = e.gradient * (e.gradient.transpose() / e.value) +
+                e.value * ((6 * g.squaredNorm() / f) * Mat3::Identity() -
+                           (12 / (f * f)) * u * u.transpose() +
+                           (2 * e.det / (r * r * r)) * w * w.transpose());
   return e;
 }
 
 inline FrameEnergy frame_energy(const Vec3& a, const Vec3& b, const Vec3& c, double delta) {
-  return frame_energy_impl<false>(a, b, c, delta, Vec3::Zero());
+  return frame_energy_impl<EnergyDerivatives::kNone>(a, b, c, delta, Vec3::Zero());
 }
 
 inline FrameEnergy frame_energy(const Vec3& a, const Vec3& b, const Vec3& c, double delta,
-                                const Vec3& g) {
-  return frame_energy_impl<true>(a, b, c, delta, g);
+                                const Vec3& g,
+                                EnergyDerivatives derivatives = EnergyDerivatives::kGradient) {
+  return derivatives == EnergyDerivatives::kHessian
+             ? frame_energy_impl<EnergyDerivatives::kHessian>(a, b, c, delta, g)
+             : frame_energy_impl<EnergyDerivatives::kGradient>(a, b, c, delta, g);
 }
 
 }  // namespace hexcut

@@ -24,15 +24,18 @@ void NodeStar::load(const HexMesh& mesh, const NodeHexes& node_hexes, int32_t no
   }
 }
 
-NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gradient) {
+namespace {
+
+template <EnergyDerivatives kDerivatives>
+NodeEnergy star_energy(NodeStar& star, const Vec3& x, double delta) {
   NodeEnergy out;
   // g: how the node enters the frame's columns.
   auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& g) {
-    const FrameEnergy e =
-        with_gradient ? frame_energy(a, b, c, delta, g) : frame_energy(a, b, c, delta);
+    const FrameEnergy e = frame_energy_impl<kDerivatives>(a, b, c, delta, g);
     out.value += e.value;
     out.min_det = std::min(out.min_det, e.det);
-    if (with_gradient) out.gradient += e.gradient;
+    if (kDerivatives != EnergyDerivatives::kNone) out.gradient += e.gradient;
+    if (kDerivatives == EnergyDerivatives::kHessian) out.hessian += e.hessian;
   };
   for (NodeStar::Hex& hex : star.hexes) {
     HexCorners& p = hex.corners;
@@ -49,6 +52,20 @@ NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gr
     add(x1, x2, x3, Vec3(kAxisSign[k][0], kAxisSign[k][1], kAxisSign[k][2]));
   }
   return out;
+}
+
+}  // namespace
+
+NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, EnergyDerivatives derivatives) {
+  switch (derivatives) {
+    case EnergyDerivatives::kNone:
+      return star_energy<EnergyDerivatives::kNone>(star, x, delta);
+    case EnergyDerivatives::kGradient:
+      return star_energy<EnergyDerivatives::kGradient>(star, x, delta);
+    case EnergyDerivatives::kHessian:
+      break;
+  }
+  return star_energy<EnergyDerivatives::kHessian>(star, x, delta);
 }
 
 bool solve_newton_step(const double h[3][3], const double g[3], int m, double s[3]) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/frame_energy.h"
 #include "core/hex_mesh.h"
 #include "core/mesh_topology.h"
 #include "core/vec.h"
@@ -15,8 +16,9 @@ namespace hexcut {
 
 struct NodeEnergy {
   double value = 0;
-  double min_det = INFINITY;  // smallest unregularised determinant of those frames
-  Vec3 gradient{0, 0, 0};     // of value, with respect to the node's position
+  double min_det = INFINITY;    // smallest unregularised determinant of those frames
+  Vec3 gradient{0, 0, 0};       // of value, with respect to the node's position
+  Mat3 hessian = Mat3::Zero();  // likewise, where asked for
 };
 
 // The hexes around a node, copied once for the many trial positions of the node: each trial
@@ -31,7 +33,7 @@ struct NodeStar {
 };
 
 // Moves the node to x in the star.
-NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, bool with_gradient);
+NodeEnergy node_energy(NodeStar& star, const Vec3& x, double delta, EnergyDerivatives derivatives);
 
 // Solves H s = -g for a symmetric positive definite H of size m <= 3 (Cholesky); false when H
 // is not positive definite.

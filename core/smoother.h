@@ -122,10 +122,10 @@ class Smoother {
   // may move; returns how many edges moved.
   int64_t optimise_edges(double target);
 
-  // One Newton step on the frame energy of the node within its free directions (Hessian by
-  // finite differences of the exact gradient; over-relaxed, since node-by-node sweeps converge
-  // slowly), then a backtracking line search. A node whose frames are all valid stays valid;
-  // one with an inverted frame lowers the regularised energy, which untangles it.
+  // One Newton step on the frame energy of the node within its free directions (exact
+  // Hessian; over-relaxed, since node-by-node sweeps converge slowly), then a line search that
+  // lengthens a step taken in full and else backtracks. A node whose frames are all valid
+  // stays valid; one with an inverted frame lowers the regularised energy, which untangles it.
   // Returns how much the energy fell (infinity while untangling; 0 when it stayed).
   double newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch);
 

@@ -185,12 +185,13 @@ double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<d
   if (directions.empty()) return 0;
   const double length = mean_edge_length(node);
   load_star(node, scratch);
-  const NodeEnergy plain = node_energy(star_, x0, 0, true);
+  const NodeEnergy plain = node_energy(star_, x0, 0, EnergyDerivatives::kHessian);
   const bool valid = plain.min_det > 0;
   // The regularisation of Escobar et al.: delta^2 = eps (eps - min det) below eps.
   const double epsilon = 1e-3 * length * length * length;
   const double delta = plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
-  const NodeEnergy start = delta > 0 ? node_energy(star_, x0, delta, true) : plain;
+  const NodeEnergy start =
+      delta > 0 ? node_energy(star_, x0, delta, EnergyDerivatives::kHessian) : plain;
   const int m = directions.size();
   double gradient[3], hessian[3][3], step[3];
   double gradient_norm = 0;
@@ -201,15 +202,8 @@ double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<d
   gradient_norm = std::sqrt(gradient_norm);
   // Even a step of half an edge could not lower the energy by what counts as a change.
   if (valid && gradient_norm * 0.5 * length < kEnergyChange) return 0;
-  const double h = 1e-4 * length;
-  Vec3 hessian_columns[3];
-  for (int j = 0; j < m; ++j)
-    hessian_columns[j] =
-        (node_energy(star_, x0 + h * directions[j], delta, true).gradient - start.gradient) / h;
   for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      hessian[i][j] =
-          0.5 * (directions[i].dot(hessian_columns[j]) + directions[j].dot(hessian_columns[i]));
+    for (int j = 0; j < m; ++j) hessian[i][j] = directions[i].dot(start.hessian * directions[j]);
   if (!solve_newton_step(hessian, gradient, m, step)) {
     // Not convex here: a steepest-descent step of a tenth of an edge.
     if (!(gradient_norm > 0)) return 0;
@@ -221,8 +215,20 @@ double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<d
   for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
     Vec3 p;
     if (!project(node, x0 + s, p)) continue;
-    const NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, false);
+    NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, EnergyDerivatives::kNone);
     if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
+    // Accepted in full, the step may still fall far short: near the energy's barrier (a frame
+    // going flat, an energy like 1 / det^2) a Newton step lengthens det by only a third.
+    // Longer steps are tried while they lower the energy further.
+    if (tries == 0 && valid)
+      for (double grow = 2; grow * s.norm() <= 0.5 * length; grow *= 2) {
+        Vec3 q;
+        if (!project(node, x0 + grow * s, q)) break;
+        const NodeEnergy longer = node_energy(star_, q, 0, EnergyDerivatives::kNone);
+        if (!(longer.min_det > 0 && longer.value < e.value)) break;
+        p = q;
+        e = longer;
+      }
     // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
     // the worst hex must not get worse.
     const double lowest = valid ? -INFINITY : current_quality(node);
