@@ -216,6 +216,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;
+    result.stats.smoothing_passes = s.passes;
     // Where the mesh could not follow a crease with valid hexes, the nodes around the bad ones
     // let go of it and the mesh is smoothed once more.
     if (projection.has_creases()) {
@@ -225,7 +226,9 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         result.warnings.push_back(std::to_string(released) +
                                   " nodes near invalid hexes let go of their crease (the edge is "
                                   "rounded off there)");
-        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
+        result.stats.smoothing_passes += smooth_mesh(fitted.mesh, fitted.constraints, projection,
+                                                     unions, grid.box, smooth, report)
+                                             .passes;
         if (cancelled) return Status::error("cancelled");
       }
     }

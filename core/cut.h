@@ -58,6 +58,7 @@ struct CutStats {
   int64_t relabelled_cells = 0;      // cells whose side the manifold repair changed
   int64_t nonmanifold_vertices = 0;  // grid vertices the repair could not fix (0 normally)
   int64_t smoothed_nodes = 0;        // nodes in the smoothing band
+  int64_t smoothing_passes = 0;      // over the band (see smooth_mesh and the crease release)
   double cell_size = 0;
   Box box;
   int32_t nx = 0, ny = 0, nz = 0;

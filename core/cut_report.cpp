@@ -61,6 +61,7 @@ nlohmann::json to_json(const CutResult& result, const CutOptions& options) {
         {"relabelled_cells", s.relabelled_cells},
         {"nonmanifold_vertices", s.nonmanifold_vertices},
         {"smoothed_nodes", s.smoothed_nodes},
+        {"smoothing_passes", s.smoothing_passes},
         {"hexes", s.final_hexes},
         {"nodes", s.final_nodes}}},
       {"timings", timings},

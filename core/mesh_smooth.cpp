@@ -7,15 +7,10 @@ namespace {
 
 double cube(double x) { return x * x * x; }
 
-}  // namespace
-
-SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                        const ProjectionSurfaces& projection, const UnionBoundary& unions,
-                        const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
-  smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
-  SmoothStats stats;
+// The steps in order, on the smoother's band; adds the nodes the compass search moved.
+void run_steps(smoothing::Smoother& smoother, const UnionBoundary& unions,
+               const SmoothOptions& options, const ProgressFn& progress, SmoothStats& stats) {
   const std::vector<int32_t>& nodes = smoother.nodes();
-  stats.band_nodes = static_cast<int64_t>(nodes.size());
   const int total = options.laplacian_iterations + options.newton_sweeps + options.optimize_passes +
                     options.edge_passes + options.patch_passes;
   int done = 0;
@@ -39,8 +34,8 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   std::fill(active.begin(), active.end(), 1);
   for (int i = 0; i < options.newton_sweeps; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    smoother.newton_sweep(nodes, cube(options.newton_skip_quality), options.over_relaxation, active,
-                          next_active);
+    smoother.newton_sweep(nodes, cube(options.newton_skip_quality), options.over_relaxation,
+                          options.lengthen_newton_steps, active, next_active);
     start_next_sweep();
   }
   // Untangled, the mesh can take the nodes that the fitting left off their surfaces.
@@ -70,6 +65,41 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
     if (smoother.optimise_patches(cube(options.patch_target_quality)) == 0) break;
   }
+}
+
+}  // namespace
+
+SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                        const ProjectionSurfaces& projection, const UnionBoundary& unions,
+                        const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
+  SmoothStats stats;
+  std::vector<int32_t> band;
+  std::vector<Vec3> start;  // where the band's nodes were
+  std::vector<NodeConstraint> start_constraints;
+  {
+    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+    band = smoother.nodes();
+    stats.band_nodes = static_cast<int64_t>(band.size());
+    stats.passes = 1;
+    if (options.lengthen_newton_steps)
+      for (int32_t node : band) {
+        start.push_back(mesh.node(node));
+        start_constraints.push_back(constraints[node]);
+      }
+    run_steps(smoother, unions, options, progress, stats);
+    if (!options.lengthen_newton_steps || !smoother.has_invalid_hexes()) return stats;
+  }
+  if (progress && !progress("smooth", 0)) return stats;
+  for (size_t i = 0; i < band.size(); ++i) {
+    mesh.set_node(band[i], start[i]);
+    constraints[band[i]] = start_constraints[i];
+  }
+  SmoothOptions plain = options;
+  plain.lengthen_newton_steps = false;
+  smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+  stats.optimised_nodes = 0;
+  stats.passes = 2;
+  run_steps(smoother, unions, plain, progress, stats);
   return stats;
 }
 

@@ -36,6 +36,12 @@ void Smoother::refresh_frames() {
     if (slot_[h] >= 0) frames_[slot_[h]] = hex_frames(mesh_.corners(h));
 }
 
+bool Smoother::has_invalid_hexes() const {
+  for (const HexFrames& f : frames_)
+    if (!(f.quality > 0)) return true;
+  return false;
+}
+
 void Smoother::load_star(int32_t node, std::vector<double>& scratch) {
   star_.load(mesh_, node_hexes_, node);
   kept_.clear();

@@ -72,6 +72,9 @@ class Smoother {
   // Exact values for the frames that the Laplacian left at its floor.
   void refresh_frames();
 
+  // Whether a hex around the movable nodes has an inverted or degenerate frame.
+  bool has_invalid_hexes() const;
+
   // Copies the node's hexes for local_quality and node_energy, which evaluate them with the
   // node at many trial positions; sizes `scratch` for them.
   void load_star(int32_t node, std::vector<double>& scratch);
@@ -124,15 +127,16 @@ class Smoother {
 
   // One Newton step on the frame energy of the node within its free directions (exact
   // Hessian; over-relaxed, since node-by-node sweeps converge slowly), then a line search that
-  // lengthens a step taken in full and else backtracks. A node whose frames are all valid
-  // stays valid; one with an inverted frame lowers the regularised energy, which untangles it.
-  // Returns how much the energy fell (infinity while untangling; 0 when it stayed).
-  double newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch);
+  // lengthens a step taken in full (if `lengthen`) and else backtracks. A node whose frames are all
+  // valid stays valid; one with an inverted frame lowers the regularised energy, which untangles
+  // it. Returns how much the energy fell (infinity while untangling; 0 when it stayed).
+  double newton_node(int32_t node, double over_relaxation, bool lengthen,
+                     std::vector<double>& scratch);
 
   // One Newton sweep over the active nodes that have a hex below `skip_quality`; a node whose
   // energy fell marks its neighbourhood for the next sweep.
   void newton_sweep(const std::vector<int32_t>& nodes, double skip_quality, double over_relaxation,
-                    std::vector<uint8_t>& active, std::vector<uint8_t>& next_active);
+                    bool lengthen, std::vector<uint8_t>& active, std::vector<uint8_t>& next_active);
 
   // Moves each band node that the fitting left short of its constraint (its snap halved so
   // that no cell collapsed) as far onto it as its hexes allow: the whole way, or half, a

@@ -179,7 +179,8 @@ int64_t Smoother::optimise_edges(double target) {
   return count;
 }
 
-double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<double>& scratch) {
+double Smoother::newton_node(int32_t node, double over_relaxation, bool lengthen,
+                             std::vector<double>& scratch) {
   const Vec3 x0 = mesh_.node(node);
   const Directions directions = free_directions(node, x0);
   if (directions.empty()) return 0;
@@ -220,7 +221,7 @@ double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<d
     // Accepted in full, the step may still fall far short: near the energy's barrier (a frame
     // going flat, an energy like 1 / det^2) a Newton step lengthens det by only a third.
     // Longer steps are tried while they lower the energy further.
-    if (tries == 0 && valid)
+    if (lengthen && tries == 0 && valid)
       for (double grow = 2; grow * s.norm() <= 0.5 * length; grow *= 2) {
         Vec3 q;
         if (!project(node, x0 + grow * s, q)) break;
@@ -240,12 +241,12 @@ double Smoother::newton_node(int32_t node, double over_relaxation, std::vector<d
 }
 
 void Smoother::newton_sweep(const std::vector<int32_t>& nodes, double skip_quality,
-                            double over_relaxation, std::vector<uint8_t>& active,
+                            double over_relaxation, bool lengthen, std::vector<uint8_t>& active,
                             std::vector<uint8_t>& next_active) {
   std::vector<double> scratch(64);
   for (int32_t node : nodes) {
     if (!active[node] || current_quality(node) >= skip_quality) continue;
-    if (newton_node(node, over_relaxation, scratch) > kEnergyChange)
+    if (newton_node(node, over_relaxation, lengthen, scratch) > kEnergyChange)
       mark_neighbourhood(node, next_active);
   }
 }

@@ -226,7 +226,13 @@ TEST_CASE("cut models: the inside of the two cylinders, their curve re-entrant i
     const CutResult r = inside_of_two_cylinders(cells);
     CHECK(r.check.valid());
     CHECK(r.quality[Metric::kScaledJacobian].min >= 0.4);
+    CHECK(r.stats.smoothing_passes == 1);
   }
+}
+
+TEST_CASE("cut models: a smoothing that leaves a flat hex is redone with plain Newton steps") {
+  // The inside of the two cylinders at 19 cells, whose flat hex stays (the open test below).
+  CHECK(inside_of_two_cylinders(19).stats.smoothing_passes == 2);
 }
 
 TEST_CASE("cut models: the inside of the two cylinders at 19 cells (open: one flat hex)",
