@@ -73,33 +73,52 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
   SmoothStats stats;
+  // The band's positions and constraints: where the nodes that move start, and are put back.
   std::vector<int32_t> band;
-  std::vector<Vec3> start;  // where the band's nodes were
+  auto save = [&](std::vector<Vec3>& positions, std::vector<NodeConstraint>& held) {
+    positions.clear();
+    held.clear();
+    for (int32_t node : band) {
+      positions.push_back(mesh.node(node));
+      held.push_back(constraints[node]);
+    }
+  };
+  auto restore = [&](const std::vector<Vec3>& positions, const std::vector<NodeConstraint>& held) {
+    for (size_t i = 0; i < band.size(); ++i) {
+      mesh.set_node(band[i], positions[i]);
+      constraints[band[i]] = held[i];
+    }
+  };
+  std::vector<Vec3> start;
   std::vector<NodeConstraint> start_constraints;
+  double first_worst = 0;
   {
     smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
     band = smoother.nodes();
     stats.band_nodes = static_cast<int64_t>(band.size());
     stats.passes = 1;
-    if (options.lengthen_newton_steps)
-      for (int32_t node : band) {
-        start.push_back(mesh.node(node));
-        start_constraints.push_back(constraints[node]);
-      }
+    const bool may_redo = options.lengthen_newton_steps;
+    if (may_redo) save(start, start_constraints);
     run_steps(smoother, unions, options, progress, stats);
-    if (!options.lengthen_newton_steps || !smoother.has_invalid_hexes()) return stats;
+    first_worst = smoother.worst_quality();
+    if (!may_redo || first_worst >= cube(options.redo_below)) return stats;
   }
   if (progress && !progress("smooth", 0)) return stats;
-  for (size_t i = 0; i < band.size(); ++i) {
-    mesh.set_node(band[i], start[i]);
-    constraints[band[i]] = start_constraints[i];
-  }
+  std::vector<Vec3> first;
+  std::vector<NodeConstraint> first_constraints;
+  save(first, first_constraints);
+  const SmoothStats first_stats = stats;
+  restore(start, start_constraints);
   SmoothOptions plain = options;
   plain.lengthen_newton_steps = false;
   smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
   stats.optimised_nodes = 0;
-  stats.passes = 2;
   run_steps(smoother, unions, plain, progress, stats);
+  stats.passes = 2;
+  if (smoother.worst_quality() < first_worst) {
+    restore(first, first_constraints);
+    stats.optimised_nodes = first_stats.optimised_nodes;
+  }
   return stats;
 }
 

@@ -30,6 +30,7 @@ struct SmoothOptions {
   double newton_skip_quality = 0.95;  // nodes whose hexes are all this good are not Newton-moved
   double over_relaxation = 1.5;       // factor on the Newton step
   bool lengthen_newton_steps = true;  // a Newton step taken in full grows while the energy falls
+  double redo_below = 0.5;  // ... and a result with a hex below this is redone with plain steps
   double reprojection_floor = 0.3;    // a node moved onto its surface may lower a hex to this
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
   int32_t edge_passes = 3;            // passes of joint moves of the two nodes of an edge
@@ -41,15 +42,16 @@ struct SmoothOptions {
 struct SmoothStats {
   int64_t band_nodes = 0;
   int64_t optimised_nodes = 0;
-  int64_t passes = 0;  // 2 where the first left invalid hexes and was redone with plain steps
+  int64_t passes = 0;  // 2 where the first was redone with plain steps
 };
 
 // `constraints` change where a node that slid inside another cutter of its union is put on
 // the union's boundary (`unions`). Lengthened Newton steps are faster and better on average,
 // but the smoother's path is sensitive to small changes: at a fragile spot (a sharp fold of a
-// cutter within a cell) they can lead into a tangle that the later searches cannot undo (the
-// elephant at 160 cells), so a smoothing that leaves invalid hexes is redone from the start
-// with plain steps.
+// cutter within a cell) either path can end in a poor optimum or a tangle that the later
+// searches cannot undo (the elephant at 160 cells), so a result with a hex below
+// `redo_below` (or an inverted one) is redone from the start with plain steps, and the
+// better of the two is kept (by the worst hex).
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress);

@@ -36,10 +36,10 @@ void Smoother::refresh_frames() {
     if (slot_[h] >= 0) frames_[slot_[h]] = hex_frames(mesh_.corners(h));
 }
 
-bool Smoother::has_invalid_hexes() const {
-  for (const HexFrames& f : frames_)
-    if (!(f.quality > 0)) return true;
-  return false;
+double Smoother::worst_quality() const {
+  double worst = INFINITY;
+  for (const HexFrames& f : frames_) worst = std::min(worst, f.quality);
+  return worst;
 }
 
 void Smoother::load_star(int32_t node, std::vector<double>& scratch) {

@@ -72,8 +72,9 @@ class Smoother {
   // Exact values for the frames that the Laplacian left at its floor.
   void refresh_frames();
 
-  // Whether a hex around the movable nodes has an inverted or degenerate frame.
-  bool has_invalid_hexes() const;
+  // The least quality (see core/smooth_quality.h) of the hexes around the movable nodes:
+  // <= 0 where one has an inverted or degenerate frame.
+  double worst_quality() const;
 
   // Copies the node's hexes for local_quality and node_energy, which evaluate them with the
   // node at many trial positions; sizes `scratch` for them.

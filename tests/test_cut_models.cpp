@@ -146,6 +146,7 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
       CHECK(surface_distance_in_cells(r, set->surfaces) <= 0.3);
       const MetricStats& sj = r.quality[Metric::kScaledJacobian];
       CHECK(sj.min >= c.min_scaled_jacobian);
+      CHECK(r.stats.smoothing_passes == 1);  // no hex below 0.5: smoothed once
       if (c.model == "two_cylinders") {
         CHECK(sj.average >= 0.90);
         CHECK(r.quality[Metric::kShape].min >= 0.51);
@@ -230,8 +231,12 @@ TEST_CASE("cut models: the inside of the two cylinders, their curve re-entrant i
   }
 }
 
-TEST_CASE("cut models: a smoothing that leaves a flat hex is redone with plain Newton steps") {
-  // The inside of the two cylinders at 19 cells, whose flat hex stays (the open test below).
+TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with plain steps") {
+  // The two cylinders at 29 cells: 0.45 either way, the first kept. The inside at 19 cells:
+  // its flat hex stays (the open test below).
+  const CutResult r = valid_block_cut("two_cylinders.glb", 29);
+  CHECK(r.stats.smoothing_passes == 2);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.45);
   CHECK(inside_of_two_cylinders(19).stats.smoothing_passes == 2);
 }
 
