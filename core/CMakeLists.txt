@@ -45,7 +45,7 @@ add_library(hexcut_core
   node_constraint.cpp
   portable_math.cpp
   projection_surfaces.cpp
-  crease_release.cpp
+  constraint_release.cpp
   surface_query.cpp
   tri_surface_components.cpp
   triangle_box.cpp

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
 #include "core/cell_labels.h"
-#include "core/crease_release.h"
+#include "core/constraint_release.h"
 #include "core/cut_guards.h"
 #include "core/cut_report.h"
 #include "core/fit_mesh.h"
@@ -81,6 +82,52 @@ bool closed_cutters_overlap(const std::vector<GridField>& fields,
     if (inside >= 2) return true;
   }
   return false;
+}
+
+// Where the smoothed mesh keeps inverted or degenerate hexes, the nodes around them let go of
+// their creases (the edge is rounded off there), and where hexes are still bad, of their
+// surfaces; the mesh is smoothed again after each.
+void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projection,
+                          const UnionBoundary& unions, const GridSpec& grid,
+                          const SmoothOptions& smooth, const ProgressFn& report, CutStats& stats,
+                          std::vector<std::string>& warnings) {
+  auto resmooth = [&] {
+    stats.smoothing_passes +=
+        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report)
+            .passes;
+  };
+  if (projection.has_creases()) {
+    const int64_t released =
+        release_creases(nodes_near_bad_hexes(fitted.mesh, 2), projection, fitted.constraints);
+    if (released > 0) {
+      warnings.push_back(std::to_string(released) +
+                         " nodes near invalid hexes let go of their crease (the edge is rounded "
+                         "off there)");
+      resmooth();
+    }
+  }
+  // Then the nodes of the bad hexes let go of their surfaces; back on their constraints after
+  // the smoothing, they come as close to the surface as the hexes allow. (Releasing the ring of
+  // nodes around them too untangled none of the cuts that this leaves invalid.)
+  const std::vector<ReleasedNode> released =
+      release_surfaces(nodes_near_bad_hexes(fitted.mesh, 0), fitted.constraints);
+  if (released.empty()) return;
+  resmooth();
+  std::vector<int32_t> nodes;
+  for (const ReleasedNode& r : released) {
+    fitted.constraints[r.node] = r.held;
+    nodes.push_back(r.node);
+  }
+  pull_onto_constraints(fitted.mesh, fitted.constraints, projection, grid.box, nodes, smooth);
+  stats.released_nodes = static_cast<int64_t>(released.size());
+  stats.released_departure_cells =
+      greatest_departure(fitted.mesh, released, projection) / grid.spacing().maxCoeff();
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "%zu nodes near invalid hexes let go of the cutting surface (the mesh departs "
+                "from it there by up to %.2g cells)",
+                released.size(), stats.released_departure_cells);
+  warnings.push_back(text);
 }
 
 }  // namespace
@@ -217,21 +264,9 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     if (cancelled) return Status::error("cancelled");
     result.stats.smoothed_nodes = s.band_nodes;
     result.stats.smoothing_passes = s.passes;
-    // Where the mesh could not follow a crease with valid hexes, the nodes around the bad ones
-    // let go of it and the mesh is smoothed once more.
-    if (projection.has_creases()) {
-      const int64_t released =
-          release_creases_near_bad_hexes(fitted.mesh, projection, fitted.constraints);
-      if (released > 0) {
-        result.warnings.push_back(std::to_string(released) +
-                                  " nodes near invalid hexes let go of their crease (the edge is "
-                                  "rounded off there)");
-        result.stats.smoothing_passes += smooth_mesh(fitted.mesh, fitted.constraints, projection,
-                                                     unions, grid.box, smooth, report)
-                                             .passes;
-        if (cancelled) return Status::error("cancelled");
-      }
-    }
+    release_and_resmooth(fitted, projection, unions, grid, smooth, report, result.stats,
+                         result.warnings);
+    if (cancelled) return Status::error("cancelled");
   }
   if (mesh_keep != options.keep) {
     remove_unkept_hexes(fitted, options.keep);

@@ -59,6 +59,10 @@ struct CutStats {
   int64_t nonmanifold_vertices = 0;  // grid vertices the repair could not fix (0 normally)
   int64_t smoothed_nodes = 0;        // nodes in the smoothing band
   int64_t smoothing_passes = 0;      // over the band (see smooth_mesh and the crease release)
+  // Nodes near hexes left invalid that let go of the cutting surface to untangle them, and
+  // the greatest distance from it, in cells, where they came back to (core/constraint_release.h).
+  int64_t released_nodes = 0;
+  double released_departure_cells = 0;
   double cell_size = 0;
   Box box;
   int32_t nx = 0, ny = 0, nz = 0;

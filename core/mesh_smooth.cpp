@@ -122,4 +122,13 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   return stats;
 }
 
+void pull_onto_constraints(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                           const ProjectionSurfaces& projection, const Box& box,
+                           const std::vector<int32_t>& nodes, const SmoothOptions& options) {
+  smoothing::Smoother smoother(mesh, constraints, projection, box, 0);
+  // Each round moves a node by up to the whole way; a step halved three times is the least.
+  for (int round = 0; round < 8; ++round)
+    smoother.reproject(nodes, cube(options.reprojection_floor));
+}
+
 }  // namespace hexcut

@@ -56,4 +56,11 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress);
 
+// Moves each of `nodes` towards the nearest point of its constraint, in rounds of steps, as far
+// as the hexes around it stay above the reprojection floor (or their quality, if lower): nodes
+// that let go of their surface to untangle hexes come back as close as those hexes allow.
+void pull_onto_constraints(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
+                           const ProjectionSurfaces& projection, const Box& box,
+                           const std::vector<int32_t>& nodes, const SmoothOptions& options);
+
 }  // namespace hexcut

@@ -232,19 +232,46 @@ TEST_CASE("cut models: the inside of the two cylinders, their curve re-entrant i
 }
 
 TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with plain steps") {
-  // The two cylinders at 29 cells: 0.45 either way, the first kept. The inside at 19 cells:
-  // its flat hex stays (the open test below).
+  // The two cylinders at 29 cells: 0.45 either way, the first kept.
   const CutResult r = valid_block_cut("two_cylinders.glb", 29);
   CHECK(r.stats.smoothing_passes == 2);
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.45);
-  CHECK(inside_of_two_cylinders(19).stats.smoothing_passes == 2);
+  CHECK(r.stats.released_nodes == 0);
 }
 
-TEST_CASE("cut models: the inside of the two cylinders at 19 cells (open: one flat hex)",
+TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
+  // The inside of the two cylinders in their own bounding box at 19 cells: a hex at the rim
+  // of a cap stayed flat (min scaled Jacobian -0.003, 17 hexes below 0.5) with its nodes
+  // held on the side. Let go, smoothed and brought back as far as the hexes allow:
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.cells = 19;
+  options.keep = Keep::kInside;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.5);
+  CHECK(r.stats.released_nodes > 0);
+  CHECK(r.stats.released_nodes <= 8);  // the nodes of the flat hex's neighbourhood only
+  CHECK(r.stats.released_departure_cells > 0);
+  CHECK(r.stats.released_departure_cells < 0.2);
+  // Every other node of the cut surface is on it: the reported departure bounds them all.
+  CHECK(surface_distance_in_cells(r, set->surfaces) <= r.stats.released_departure_cells + 1e-6);
+  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("let go of the cutting surface") != std::string::npos;
+  }));
+}
+
+TEST_CASE("cut models: the inside of the two cylinders at 19 cells (open: flat hexes)",
           "[!mayfail]") {
   // A boundary quad with the curve along its diagonal, on the re-entrant side: no position
-  // of its nodes on their constraints makes the buffer hex under it valid (see README).
-  CHECK(inside_of_two_cylinders(19).check.valid());
+  // of its nodes on their constraints makes the buffer hex under it valid (see README), and
+  // let go of the surfaces they stay flat.
+  const CutResult r = inside_of_two_cylinders(19);
+  CHECK(r.stats.released_nodes > 0);
+  CHECK(r.check.valid());
 }
 
 TEST_CASE("cut models: cylinder rims as feature curves") {

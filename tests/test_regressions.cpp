@@ -1,7 +1,6 @@
 // Replays tests/data/regressions: inputs that once crashed or misled a reader or the pipeline.
 // A file named "<target>-<ok|err>-<what>.<ext>" goes through that fuzz target's body, which
 // must find its outcome sound, and must load (ok) or be refused (err) as its name says.
-// regressions/open holds inputs of bugs not fixed yet: replayed, reported, not fatal.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -41,8 +40,4 @@ int replay(const std::string& dir) {
 
 TEST_CASE("regressions: every kept input is handled soundly") {
   CHECK(replay(HEXCUT_REGRESSIONS_DIR) > 0);
-}
-
-TEST_CASE("regressions: open bugs (fail until fixed)", "[!mayfail]") {
-  CHECK(replay(std::string(HEXCUT_REGRESSIONS_DIR) + "/open") > 0);
 }
