@@ -17,6 +17,7 @@
 #include "core/mesh_smooth.h"
 #include "core/projection_surfaces.h"
 #include "core/quality_fields.h"
+#include "core/quality_metrics.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
 #include "core/union_boundary.h"
@@ -60,10 +61,17 @@ Result<Box> default_box(const std::vector<TriSurface>& surfaces, double margin, 
 class StageClock {
  public:
   explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
+  // A stage run again (the kept part meshed a second way) adds to its time.
   void end(const std::string& stage) {
     const auto now = Clock::now();
-    timings_.push_back({stage, std::chrono::duration<double>(now - start_).count()});
+    const double seconds = std::chrono::duration<double>(now - start_).count();
     start_ = now;
+    for (StageTiming& t : timings_)
+      if (t.stage == stage) {
+        t.seconds += seconds;
+        return;
+      }
+    timings_.push_back({stage, seconds});
   }
 
  private:
@@ -81,6 +89,15 @@ bool closed_cutters_overlap(const std::vector<GridField>& fields,
     for (int32_t c : closed) inside += fields[c].sdf[n] < 0;
     if (inside >= 2) return true;
   }
+  return false;
+}
+
+// Whether a closed cutter has an edge in the box sharper than 45 degrees (between the normals)
+// that sticks out of it. (The cylinders' rims are 90 degrees; the torus's triangulation turns
+// by 11 degrees between neighbours.)
+bool closed_cutter_has_convex_crease(const std::vector<TriSurface>& cutters, const Box& box) {
+  for (const TriSurface& c : cutters)
+    if (c.closed && has_convex_crease_in(c, box, 45.0)) return true;
   return false;
 }
 
@@ -128,6 +145,79 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
                 "from it there by up to %.2g cells)",
                 released.size(), stats.released_departure_cells);
   warnings.push_back(text);
+}
+
+double worst_scaled_jacobian(const HexMesh& mesh) {
+  double worst = INFINITY;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+  return worst;
+}
+
+struct KeptPart {
+  FittedMesh fitted;  // the hexes kept, smoothed
+  CutStats stats;
+  std::vector<std::string> warnings;
+};
+
+struct MeshingInputs {
+  const GridSpec& grid;
+  const std::vector<SideField>& sides;
+  const UnionBoundary& unions;
+  const ProjectionSurfaces& projection;
+  const CutOptions& options;
+  const ProgressFn& report;
+  const bool& cancelled;
+  StageClock& clock;
+};
+
+// The grid's cells labelled, fitted to the cutters and smoothed as `mesh_keep` (the side kept,
+// or all), then the side options.keep; its counts and warnings add to those of `so_far`.
+// `fields` are cleared once fitted when this is their `last_fit`. Stops when cancelled.
+KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<GridField>& fields,
+                        bool last_fit, const CutResult& so_far) {
+  KeptPart part;
+  part.stats = so_far.stats;
+  part.warnings = so_far.warnings;
+  if (!in.report("label", 0)) return part;
+  const CellLabels labels = label_cells(in.grid, fields, in.sides, mesh_keep);
+  part.stats.relabelled_cells = labels.relabelled;
+  part.stats.nonmanifold_vertices = labels.unresolved;
+  if (labels.unresolved > 0)
+    part.warnings.push_back(std::to_string(labels.unresolved) +
+                            " grid vertices stay non-manifold after the repair");
+  in.clock.end("label");
+
+  if (!in.report("move", 0)) return part;
+  FitOptions fit_options;
+  fit_options.keep = mesh_keep;
+  fit_options.buffer = in.options.buffer;
+  part.fitted =
+      fit_mesh(in.grid, labels, fields, in.sides, in.unions, in.projection, fit_options, [&] {
+        in.clock.end("move");
+        in.report("buffer", 0);
+      });
+  if (last_fit) fields.clear();
+  part.stats.moved_nodes = part.fitted.moved_nodes;
+  in.clock.end("buffer");
+  if (in.cancelled || part.fitted.mesh.num_hexes() == 0) return part;
+
+  if (in.options.smooth_iterations > 0) {
+    SmoothOptions smooth;
+    smooth.laplacian_iterations = in.options.smooth_iterations;
+    const SmoothStats s = smooth_mesh(part.fitted.mesh, part.fitted.constraints, in.projection,
+                                      in.unions, in.grid.box, smooth, in.report);
+    if (in.cancelled) return part;
+    part.stats.smoothed_nodes = s.band_nodes;
+    part.stats.smoothing_passes = s.passes;
+    release_and_resmooth(part.fitted, in.projection, in.unions, in.grid, smooth, in.report,
+                         part.stats, part.warnings);
+  }
+  if (mesh_keep != in.options.keep) remove_unkept_hexes(part.fitted, in.options.keep);
+  part.stats.buffer_hexes = part.fitted.buffer_hexes;
+  part.stats.removed_hexes = part.fitted.removed_hexes;
+  in.clock.end("smooth");
+  return part;
 }
 
 }  // namespace
@@ -222,62 +312,42 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (Status s = check_cutters_change_cells(pieces, grid, fields, result.warnings); !s) return s;
   clock.end("classify");
 
-  if (!report("label", 0)) return Status::error("cancelled");
-  // Keeping the inside of overlapping closed cutters, the curve where they meet is re-entrant
-  // in the part. Meshed alone, the smoother folds the boundary quads along it into fins
-  // (inverted hexes at 8 of 35 resolutions of the two cylinders); meshed with the outside, the
-  // hexes on both sides hold the surface nodes, and the outside goes once smoothed.
-  const Keep mesh_keep = options.keep == Keep::kInside && closed_cutters_overlap(fields, sides)
-                             ? Keep::kAll
-                             : options.keep;
-  const CellLabels labels = label_cells(grid, fields, sides, mesh_keep);
-  result.stats.relabelled_cells = labels.relabelled;
-  result.stats.nonmanifold_vertices = labels.unresolved;
-  if (labels.unresolved > 0)
-    result.warnings.push_back(std::to_string(labels.unresolved) +
-                              " grid vertices stay non-manifold after the repair");
-  clock.end("label");
-
-  if (!report("move", 0)) return Status::error("cancelled");
-  FitOptions fit_options;
-  fit_options.keep = mesh_keep;
-  fit_options.buffer = options.buffer;
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
   const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
-  FittedMesh fitted = fit_mesh(grid, labels, fields, sides, unions, projection, fit_options, [&] {
-    clock.end("move");
-    report("buffer", 0);
-  });
+  // Keeping the inside of overlapping closed cutters, the curve where they meet is re-entrant
+  // in the part: meshed alone, the smoother folds the boundary quads along it into fins
+  // (inverted hexes at 8 of 35 resolutions of the two cylinders); meshed with the outside, the
+  // hexes on both sides hold the surface nodes, and the outside goes once smoothed.
+  const bool inside_overlaps =
+      options.keep == Keep::kInside && closed_cutters_overlap(fields, sides);
+  // Keeping the outside, the sharp convex edges of a closed cutter are re-entrant too (the
+  // cylinders' rims), and meshed with the inside they fare better where the outside alone is
+  // poor (the cylinder in its bounding box at 40 and 80 cells: min scaled Jacobian 0.32 and
+  // 0.33, with the inside 0.64 and 0.64), but elsewhere mostly worse (the two cylinders at 40:
+  // 0.56, with the inside 0.44): that way is taken only where the outside alone is poor, and
+  // the better of the two is kept.
+  const bool may_mesh_both = options.keep == Keep::kOutside && options.smooth_iterations > 0 &&
+                             closed_cutter_has_convex_crease(cutters, grid.box);
+  const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
+  KeptPart kept = mesh_kept_part(inputs, inside_overlaps ? Keep::kAll : options.keep, fields,
+                                 !may_mesh_both, result);
   if (cancelled) return Status::error("cancelled");
+  const double alone = worst_scaled_jacobian(kept.fitted.mesh);  // +inf for no hexes
+  if (may_mesh_both && alone < SmoothOptions().redo_below) {
+    KeptPart both = mesh_kept_part(inputs, Keep::kAll, fields, true, result);
+    if (cancelled) return Status::error("cancelled");
+    if (both.fitted.mesh.num_hexes() > 0 && worst_scaled_jacobian(both.fitted.mesh) > alone)
+      kept = std::move(both);
+  }
   fields.clear();
-  result.stats.moved_nodes = fitted.moved_nodes;
-  const Status no_hexes_left = Status::error(
-      "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
-  if (fitted.mesh.num_hexes() == 0) return no_hexes_left;
-  clock.end("buffer");
-
-  if (options.smooth_iterations > 0) {
-    SmoothOptions smooth;
-    smooth.laplacian_iterations = options.smooth_iterations;
-    const SmoothStats s =
-        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report);
-    if (cancelled) return Status::error("cancelled");
-    result.stats.smoothed_nodes = s.band_nodes;
-    result.stats.smoothing_passes = s.passes;
-    release_and_resmooth(fitted, projection, unions, grid, smooth, report, result.stats,
-                         result.warnings);
-    if (cancelled) return Status::error("cancelled");
-  }
-  if (mesh_keep != options.keep) {
-    remove_unkept_hexes(fitted, options.keep);
-    if (fitted.mesh.num_hexes() == 0) return no_hexes_left;
-  }
-  result.stats.buffer_hexes = fitted.buffer_hexes;
-  result.stats.removed_hexes = fitted.removed_hexes;
-  clock.end("smooth");
+  if (kept.fitted.mesh.num_hexes() == 0)
+    return Status::error(
+        "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
+  result.stats = kept.stats;
+  result.warnings = kept.warnings;
 
   if (!report("check", 0)) return Status::error("cancelled");
-  result.mesh = std::move(fitted.mesh);
+  result.mesh = std::move(kept.fitted.mesh);
   CheckedQuality checked = check_with_quality(result.mesh, options.threads);
   result.check = std::move(checked.check);
   result.quality = checked.quality.report;

@@ -14,19 +14,15 @@ int32_t find_root(std::vector<int32_t>& parent, int32_t v) {
   return v;
 }
 
-// Labels 0..n-1 of the classes of triangles joined across the shared edges that `join(a, b)`
-// accepts (a, b: the two triangles of the edge), numbered in order of first triangle.
-template <class Join>
-int32_t label_across_edges(const TriSurface& surface, Join join, std::vector<int32_t>& label) {
-  const int32_t num_triangles = static_cast<int32_t>(surface.triangles.size());
-  std::vector<int32_t> parent(num_triangles);
-  std::iota(parent.begin(), parent.end(), 0);
+// Calls visit(lo, hi, a, b) for each edge (vertex ids lo < hi) shared by triangles a and b.
+template <class Visit>
+void for_each_shared_edge(const TriSurface& surface, Visit visit) {
   struct Edge {
     int32_t lo, hi, triangle;
   };
   std::vector<Edge> edges;
   edges.reserve(3 * surface.triangles.size());
-  for (int32_t t = 0; t < num_triangles; ++t)
+  for (int32_t t = 0; t < static_cast<int32_t>(surface.triangles.size()); ++t)
     for (int s = 0; s < 3; ++s) {
       const int32_t u = surface.triangles[t][s], v = surface.triangles[t][(s + 1) % 3];
       edges.push_back({std::min(u, v), std::max(u, v), t});
@@ -34,13 +30,23 @@ int32_t label_across_edges(const TriSurface& surface, Join join, std::vector<int
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
     return a.lo != b.lo ? a.lo < b.lo : (a.hi != b.hi ? a.hi < b.hi : a.triangle < b.triangle);
   });
-  for (size_t i = 1; i < edges.size(); ++i) {
-    if (edges[i].lo != edges[i - 1].lo || edges[i].hi != edges[i - 1].hi) continue;
-    if (!join(edges[i - 1].triangle, edges[i].triangle)) continue;
-    const int32_t a = find_root(parent, edges[i].triangle);
-    const int32_t b = find_root(parent, edges[i - 1].triangle);
+  for (size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].lo == edges[i - 1].lo && edges[i].hi == edges[i - 1].hi)
+      visit(edges[i].lo, edges[i].hi, edges[i - 1].triangle, edges[i].triangle);
+}
+
+// Labels 0..n-1 of the classes of triangles joined across the shared edges that `join(a, b)`
+// accepts (a, b: the two triangles of the edge), numbered in order of first triangle.
+template <class Join>
+int32_t label_across_edges(const TriSurface& surface, Join join, std::vector<int32_t>& label) {
+  const int32_t num_triangles = static_cast<int32_t>(surface.triangles.size());
+  std::vector<int32_t> parent(num_triangles);
+  std::iota(parent.begin(), parent.end(), 0);
+  for_each_shared_edge(surface, [&](int32_t, int32_t, int32_t ta, int32_t tb) {
+    if (!join(ta, tb)) return;
+    const int32_t a = find_root(parent, tb), b = find_root(parent, ta);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
+  });
   std::vector<int32_t> label_of_root(num_triangles, -1);
   label.assign(num_triangles, -1);
   int32_t count = 0;
@@ -50,6 +56,16 @@ int32_t label_across_edges(const TriSurface& surface, Join join, std::vector<int
     label[t] = label_of_root[root];
   }
   return count;
+}
+
+std::vector<Vec3> triangle_normals(const TriSurface& surface) {
+  std::vector<Vec3> normal(surface.triangles.size());
+  for (size_t t = 0; t < surface.triangles.size(); ++t) {
+    const auto& tri = surface.triangles[t];
+    const Vec3& a = surface.vertices[tri[0]];
+    normal[t] = (surface.vertices[tri[1]] - a).cross(surface.vertices[tri[2]] - a).normalized();
+  }
+  return normal;
 }
 
 }  // namespace
@@ -138,16 +154,28 @@ int32_t crease_patches(const TriSurface& surface, double crease_degrees,
     patch_of_triangle.assign(surface.triangles.size(), 0);
     return 1;
   }
-  std::vector<Vec3> normal(surface.triangles.size());
-  for (size_t t = 0; t < surface.triangles.size(); ++t) {
-    const auto& tri = surface.triangles[t];
-    const Vec3& a = surface.vertices[tri[0]];
-    normal[t] = (surface.vertices[tri[1]] - a).cross(surface.vertices[tri[2]] - a).normalized();
-  }
+  const std::vector<Vec3> normal = triangle_normals(surface);
   const double min_cosine = std::cos(crease_degrees * M_PI / 180.0);
   return label_across_edges(
       surface, [&](int32_t a, int32_t b) { return normal[a].dot(normal[b]) >= min_cosine; },
       patch_of_triangle);
+}
+
+bool has_convex_crease_in(const TriSurface& surface, const Box& box, double crease_degrees) {
+  const std::vector<Vec3> normal = triangle_normals(surface);
+  const double min_cosine = std::cos(crease_degrees * M_PI / 180.0);
+  bool found = false;
+  for_each_shared_edge(surface, [&](int32_t lo, int32_t hi, int32_t a, int32_t b) {
+    if (found || normal[a].dot(normal[b]) >= min_cosine) return;
+    const Vec3 mid = 0.5 * (surface.vertices[lo] + surface.vertices[hi]);
+    if ((mid.array() <= box.lo.array()).any() || (mid.array() >= box.hi.array()).any()) return;
+    // Convex where b's third vertex lies behind a's plane.
+    int32_t far = surface.triangles[b][0];
+    for (int32_t v : surface.triangles[b])
+      if (v != lo && v != hi) far = v;
+    found = normal[a].dot(surface.vertices[far] - surface.vertices[lo]) < 0;
+  });
+  return found;
 }
 
 }  // namespace hexcut

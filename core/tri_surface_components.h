@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/tri_surface.h"
+#include "core/vec.h"
 
 namespace hexcut {
 
@@ -19,6 +20,11 @@ std::vector<TriSurface> split_components(const TriSurface& surface);
 // dihedral angle (between the normals) is below `crease_degrees`. Returns the patch count.
 int32_t crease_patches(const TriSurface& surface, double crease_degrees,
                        std::vector<int32_t>& patch_of_triangle);
+
+// True when the closed, outward-wound `surface` has an edge with its midpoint strictly inside
+// `box` whose dihedral angle (between the normals) exceeds `crease_degrees` and that is convex
+// (the solid's edge sticks out; seen from outside, it is re-entrant).
+bool has_convex_crease_in(const TriSurface& surface, const Box& box, double crease_degrees);
 
 // The triangles of each label as a surface of its own (vertices copied per piece). With
 // `source_vertex`, also per piece the index in `surface` of each of its vertices.

@@ -274,6 +274,33 @@ TEST_CASE("cut models: the inside of the two cylinders at 19 cells (open: flat h
   CHECK(r.check.valid());
 }
 
+TEST_CASE("cut models: the outside of the cylinder in its bounding box, around its rims") {
+  // Re-entrant in the kept part, the rims are meshed with the inside while smoothing where the
+  // outside alone is poor: its boundary quads folded along them (min scaled Jacobian 0.32).
+  auto set = load_cutters(kModels + "/cylinder.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.cells = 40;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
+  CHECK(region_volumes(r.mesh).size() == 1);
+  const Vec3 size = r.stats.box.size();
+  CHECK(mesh_volume(r.mesh) ==
+        Approx(size.prod() - model_value("cylinder", "mesh_volume")).epsilon(0.01));
+  CHECK(surface_distance_in_cells(r, set->surfaces) < 0.3);
+  // The two cylinders in theirs at 40 cells: the outside alone is the better way (0.56, with
+  // the inside 0.44), and is kept (at 80 cells: 0.33 alone, 0.46 with the inside).
+  auto two = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(two.ok());
+  auto outside = cut(two->surfaces, options);
+  REQUIRE(outside.ok());
+  CHECK(outside->check.valid());
+  CHECK(outside->quality[Metric::kScaledJacobian].min >= 0.55);
+}
+
 TEST_CASE("cut models: cylinder rims as feature curves") {
   auto set = load_cutters(kModels + "/cylinder.glb");
   REQUIRE(set.ok());

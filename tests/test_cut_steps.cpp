@@ -42,6 +42,23 @@ TEST_CASE("cut steps: icosphere test surface is closed and outward") {
   CHECK(q.winding_number(Vec3(3, 0, 0)) == Approx(0.0).margin(1e-9));
 }
 
+TEST_CASE("cut steps: sharp convex edges of a closed surface in a box") {
+  const TriSurface cube = test::axis_box(Vec3::Constant(-1), Vec3::Constant(1));
+  const Box around{Vec3::Constant(-2), Vec3::Constant(2)};
+  // Its twelve edges turn the normals by 90 degrees; the diagonals of its faces by 0.
+  CHECK(has_convex_crease_in(cube, around, 85.0));
+  CHECK_FALSE(has_convex_crease_in(cube, around, 95.0));
+  // The edges' midpoints, such as (0, 1, 1), lie outside a box half its size.
+  CHECK_FALSE(has_convex_crease_in(cube, Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)}, 45.0));
+  // Wound inwards, the same edges are concave.
+  TriSurface inward = cube;
+  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+  CHECK_FALSE(has_convex_crease_in(inward, around, 45.0));
+  // The icosphere's neighbouring faces turn by more than 10 but less than 45 degrees.
+  CHECK_FALSE(has_convex_crease_in(test::icosphere(Vec3::Zero(), 1.0, 2), around, 45.0));
+  CHECK(has_convex_crease_in(test::icosphere(Vec3::Zero(), 1.0, 2), around, 10.0));
+}
+
 TEST_CASE("cut steps: the nodes of one hex cut by a plane get their exact signed distances") {
   const GridSpec grid = unit_grid(1);
   const TriSurface plane = test::z_sheet(0.3, 2.0, 4);
