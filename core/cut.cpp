@@ -93,17 +93,19 @@ bool closed_cutters_overlap(const std::vector<GridField>& fields,
 }
 
 // Whether a closed cutter has an edge in the box sharper than 45 degrees (between the normals)
-// that sticks out of it. (The cylinders' rims are 90 degrees; the torus's triangulation turns
-// by 11 degrees between neighbours.)
-bool closed_cutter_has_convex_crease(const std::vector<TriSurface>& cutters, const Box& box) {
+// bending as `bend`. (The cylinders' rims are 90 degrees; the torus's triangulation turns by 11
+// degrees between neighbours.)
+bool closed_cutter_has_crease(const std::vector<TriSurface>& cutters, const Box& box,
+                              CreaseBend bend) {
   for (const TriSurface& c : cutters)
-    if (c.closed && has_convex_crease_in(c, box, 45.0)) return true;
+    if (c.closed && has_crease_in(c, box, 45.0, bend)) return true;
   return false;
 }
 
 // Where the smoothed mesh keeps inverted or degenerate hexes, the nodes around them let go of
 // their creases (the edge is rounded off there), and where hexes are still bad, of their
-// surfaces; the mesh is smoothed again after each.
+// surfaces; the mesh is smoothed again after each (also for hexes of a side to be removed: it
+// holds the kept one while smoothing).
 void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projection,
                           const UnionBoundary& unions, const GridSpec& grid,
                           const SmoothOptions& smooth, const ProgressFn& report, CutStats& stats,
@@ -320,20 +322,31 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   // hexes on both sides hold the surface nodes, and the outside goes once smoothed.
   const bool inside_overlaps =
       options.keep == Keep::kInside && closed_cutters_overlap(fields, sides);
-  // Keeping the outside, the sharp convex edges of a closed cutter are re-entrant too (the
-  // cylinders' rims), and meshed with the inside they fare better where the outside alone is
-  // poor (the cylinder in its bounding box at 40 and 80 cells: min scaled Jacobian 0.32 and
-  // 0.33, with the inside 0.64 and 0.64), but elsewhere mostly worse (the two cylinders at 40:
-  // 0.56, with the inside 0.44): that way is taken only where the outside alone is poor, and
-  // the better of the two is kept.
-  const bool may_mesh_both = options.keep == Keep::kOutside && options.smooth_iterations > 0 &&
-                             closed_cutter_has_convex_crease(cutters, grid.box);
+  // The sharp edges of a closed cutter that bend into the kept part are re-entrant too: its
+  // convex ones keeping the outside (the cylinders' rims), its concave ones keeping the inside
+  // (the flange's shoulders). Meshed with the other side they fare better where the kept side
+  // alone is poor (min scaled Jacobian 0.32 -> 0.64 for the cylinder's outside in its
+  // bounding box at 40 cells, 0.33 -> 0.62 for the flange's inside at 160), but elsewhere
+  // mostly worse (the two cylinders' outside at 40 cells: 0.56 -> 0.44; the flange's inside at
+  // 40: 0.49 -> 0.30): that way is tried only where the kept side alone is poor, and the better
+  // of the two is kept. Not with crease capture: there the other side can cost the kept one
+  // its creases, which the worst hex does not show (an L-shaped block inside at 17 cells: min
+  // 0.49 -> 0.57, but two convex edges lost, volume 2 % short).
+  const bool may_mesh_both = options.smooth_iterations > 0 && !inside_overlaps &&
+                             options.crease_degrees >= 180 &&
+                             ((options.keep == Keep::kOutside &&
+                               closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConvex)) ||
+                              (options.keep == Keep::kInside &&
+                               closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
   const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
   KeptPart kept = mesh_kept_part(inputs, inside_overlaps ? Keep::kAll : options.keep, fields,
                                  !may_mesh_both, result);
   if (cancelled) return Status::error("cancelled");
   const double alone = worst_scaled_jacobian(kept.fitted.mesh);  // +inf for no hexes
-  if (may_mesh_both && alone < SmoothOptions().redo_below) {
+  // The second meshing costs two to five times the first: every gain measured was from below
+  // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
+  constexpr double kMeshBothBelow = 0.45;
+  if (may_mesh_both && alone < kMeshBothBelow) {
     KeptPart both = mesh_kept_part(inputs, Keep::kAll, fields, true, result);
     if (cancelled) return Status::error("cancelled");
     if (both.fitted.mesh.num_hexes() > 0 && worst_scaled_jacobian(both.fitted.mesh) > alone)

@@ -161,7 +161,8 @@ int32_t crease_patches(const TriSurface& surface, double crease_degrees,
       patch_of_triangle);
 }
 
-bool has_convex_crease_in(const TriSurface& surface, const Box& box, double crease_degrees) {
+bool has_crease_in(const TriSurface& surface, const Box& box, double crease_degrees,
+                   CreaseBend bend) {
   const std::vector<Vec3> normal = triangle_normals(surface);
   const double min_cosine = std::cos(crease_degrees * M_PI / 180.0);
   bool found = false;
@@ -173,7 +174,8 @@ bool has_convex_crease_in(const TriSurface& surface, const Box& box, double crea
     int32_t far = surface.triangles[b][0];
     for (int32_t v : surface.triangles[b])
       if (v != lo && v != hi) far = v;
-    found = normal[a].dot(surface.vertices[far] - surface.vertices[lo]) < 0;
+    const double height = normal[a].dot(surface.vertices[far] - surface.vertices[lo]);
+    found = bend == CreaseBend::kConvex ? height < 0 : height > 0;
   });
   return found;
 }

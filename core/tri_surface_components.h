@@ -21,10 +21,14 @@ std::vector<TriSurface> split_components(const TriSurface& surface);
 int32_t crease_patches(const TriSurface& surface, double crease_degrees,
                        std::vector<int32_t>& patch_of_triangle);
 
-// True when the closed, outward-wound `surface` has an edge with its midpoint strictly inside
-// `box` whose dihedral angle (between the normals) exceeds `crease_degrees` and that is convex
-// (the solid's edge sticks out; seen from outside, it is re-entrant).
-bool has_convex_crease_in(const TriSurface& surface, const Box& box, double crease_degrees);
+// How a crease of a closed, outward-wound surface bends: convex where the solid's edge sticks
+// out (re-entrant seen from outside), concave where it is a notch (re-entrant inside).
+enum class CreaseBend { kConvex, kConcave };
+
+// True when the closed, outward-wound `surface` has an edge bending as `bend`, with its midpoint
+// strictly inside `box`, whose dihedral angle (between the normals) exceeds `crease_degrees`.
+bool has_crease_in(const TriSurface& surface, const Box& box, double crease_degrees,
+                   CreaseBend bend);
 
 // The triangles of each label as a surface of its own (vertices copied per piece). With
 // `source_vertex`, also per piece the index in `surface` of each of its vertices.

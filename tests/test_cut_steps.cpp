@@ -42,21 +42,26 @@ TEST_CASE("cut steps: icosphere test surface is closed and outward") {
   CHECK(q.winding_number(Vec3(3, 0, 0)) == Approx(0.0).margin(1e-9));
 }
 
-TEST_CASE("cut steps: sharp convex edges of a closed surface in a box") {
+TEST_CASE("cut steps: sharp convex and concave edges of a closed surface in a box") {
   const TriSurface cube = test::axis_box(Vec3::Constant(-1), Vec3::Constant(1));
   const Box around{Vec3::Constant(-2), Vec3::Constant(2)};
   // Its twelve edges turn the normals by 90 degrees; the diagonals of its faces by 0.
-  CHECK(has_convex_crease_in(cube, around, 85.0));
-  CHECK_FALSE(has_convex_crease_in(cube, around, 95.0));
+  CHECK(has_crease_in(cube, around, 85.0, CreaseBend::kConvex));
+  CHECK_FALSE(has_crease_in(cube, around, 95.0, CreaseBend::kConvex));
+  CHECK_FALSE(has_crease_in(cube, around, 45.0, CreaseBend::kConcave));
   // The edges' midpoints, such as (0, 1, 1), lie outside a box half its size.
-  CHECK_FALSE(has_convex_crease_in(cube, Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)}, 45.0));
-  // Wound inwards, the same edges are concave.
+  const Box inner{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  CHECK_FALSE(has_crease_in(cube, inner, 45.0, CreaseBend::kConvex));
+  // Wound inwards (the outside of a cubic cavity), the same edges are concave.
   TriSurface inward = cube;
   for (auto& t : inward.triangles) std::swap(t[1], t[2]);
-  CHECK_FALSE(has_convex_crease_in(inward, around, 45.0));
+  CHECK_FALSE(has_crease_in(inward, around, 45.0, CreaseBend::kConvex));
+  CHECK(has_crease_in(inward, around, 85.0, CreaseBend::kConcave));
   // The icosphere's neighbouring faces turn by more than 10 but less than 45 degrees.
-  CHECK_FALSE(has_convex_crease_in(test::icosphere(Vec3::Zero(), 1.0, 2), around, 45.0));
-  CHECK(has_convex_crease_in(test::icosphere(Vec3::Zero(), 1.0, 2), around, 10.0));
+  const TriSurface sphere = test::icosphere(Vec3::Zero(), 1.0, 2);
+  CHECK_FALSE(has_crease_in(sphere, around, 45.0, CreaseBend::kConvex));
+  CHECK(has_crease_in(sphere, around, 10.0, CreaseBend::kConvex));
+  CHECK_FALSE(has_crease_in(sphere, around, 10.0, CreaseBend::kConcave));
 }
 
 TEST_CASE("cut steps: the nodes of one hex cut by a plane get their exact signed distances") {
