@@ -149,10 +149,15 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
   warnings.push_back(text);
 }
 
-double worst_scaled_jacobian(const HexMesh& mesh) {
+// The worst scaled Jacobian of `mesh`, or -1 with an inverted or degenerate hex (whose scaled
+// Jacobian can still be positive); +inf for no hexes.
+double grade(const HexMesh& mesh) {
   double worst = INFINITY;
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    const HexValidity v = hex_validity(mesh.corners(h));
+    if (v.inverted || v.degenerate) return -1;
     worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+  }
   return worst;
 }
 
@@ -316,41 +321,45 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
   const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
-  // Keeping the inside of overlapping closed cutters, the curve where they meet is re-entrant
-  // in the part: meshed alone, the smoother folds the boundary quads along it into fins
-  // (inverted hexes at 8 of 35 resolutions of the two cylinders); meshed with the outside, the
-  // hexes on both sides hold the surface nodes, and the outside goes once smoothed.
+  // Two ways to mesh the kept part: alone, or with the other side while smoothing (so that
+  // hexes on both sides hold the surface nodes), the other side going afterwards. Keeping the
+  // inside of overlapping closed cutters, the curve where they meet is re-entrant in the part:
+  // meshed alone, the smoother folded the boundary quads along it into fins (inverted hexes at
+  // 8 of 35 resolutions of the two cylinders), so those are meshed with the outside first.
   const bool inside_overlaps =
       options.keep == Keep::kInside && closed_cutters_overlap(fields, sides);
+  const Keep first_way = inside_overlaps ? Keep::kAll : options.keep;
   // The sharp edges of a closed cutter that bend into the kept part are re-entrant too: its
   // convex ones keeping the outside (the cylinders' rims), its concave ones keeping the inside
   // (the flange's shoulders). Meshed with the other side they fare better where the kept side
   // alone is poor (min scaled Jacobian 0.32 -> 0.64 for the cylinder's outside in its
   // bounding box at 40 cells, 0.33 -> 0.62 for the flange's inside at 160), but elsewhere
   // mostly worse (the two cylinders' outside at 40 cells: 0.56 -> 0.44; the flange's inside at
-  // 40: 0.49 -> 0.30): that way is tried only where the kept side alone is poor, and the better
-  // of the two is kept. Not with crease capture: there the other side can cost the kept one
-  // its creases, which the worst hex does not show (an L-shaped block inside at 17 cells: min
-  // 0.49 -> 0.57, but two convex edges lost, volume 2 % short).
-  const bool may_mesh_both = options.smooth_iterations > 0 && !inside_overlaps &&
-                             options.crease_degrees >= 180 &&
-                             ((options.keep == Keep::kOutside &&
-                               closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConvex)) ||
-                              (options.keep == Keep::kInside &&
-                               closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
+  // 40: 0.49 -> 0.30). So the other way is tried only where the first is poor, and the better
+  // of the two is kept (the two cylinders' inside at 19 cells: INVALID with the outside, valid
+  // alone). Not with crease capture: there the other side can cost the kept one its creases,
+  // which the worst hex does not show (an L-shaped block inside at 17 cells: min 0.49 -> 0.57,
+  // but two convex edges lost, volume 2 % short).
+  const bool may_try_other_way =
+      options.smooth_iterations > 0 && options.crease_degrees >= 180 &&
+      (inside_overlaps ||
+       (options.keep == Keep::kOutside &&
+        closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConvex)) ||
+       (options.keep == Keep::kInside &&
+        closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
   const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
-  KeptPart kept = mesh_kept_part(inputs, inside_overlaps ? Keep::kAll : options.keep, fields,
-                                 !may_mesh_both, result);
+  KeptPart kept = mesh_kept_part(inputs, first_way, fields, !may_try_other_way, result);
   if (cancelled) return Status::error("cancelled");
-  const double alone = worst_scaled_jacobian(kept.fitted.mesh);  // +inf for no hexes
-  // The second meshing costs two to five times the first: every gain measured was from below
+  const double first = grade(kept.fitted.mesh);
+  // The second meshing costs up to five times the first: every gain measured was from below
   // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
-  constexpr double kMeshBothBelow = 0.45;
-  if (may_mesh_both && alone < kMeshBothBelow) {
-    KeptPart both = mesh_kept_part(inputs, Keep::kAll, fields, true, result);
+  constexpr double kTryOtherWayBelow = 0.45;
+  if (may_try_other_way && first < kTryOtherWayBelow) {
+    const Keep other_way = first_way == Keep::kAll ? options.keep : Keep::kAll;
+    KeptPart other = mesh_kept_part(inputs, other_way, fields, true, result);
     if (cancelled) return Status::error("cancelled");
-    if (both.fitted.mesh.num_hexes() > 0 && worst_scaled_jacobian(both.fitted.mesh) > alone)
-      kept = std::move(both);
+    if (other.fitted.mesh.num_hexes() > 0 && grade(other.fitted.mesh) > first)
+      kept = std::move(other);
   }
   fields.clear();
   if (kept.fitted.mesh.num_hexes() == 0)

@@ -264,14 +264,30 @@ TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   }));
 }
 
-TEST_CASE("cut models: the inside of the two cylinders at 19 cells (open: flat hexes)",
-          "[!mayfail]") {
-  // A boundary quad with the curve along its diagonal, on the re-entrant side: no position
-  // of its nodes on their constraints makes the buffer hex under it valid (see README), and
-  // let go of the surfaces they stay flat.
+TEST_CASE("cut models: the inside of the two cylinders at 19 cells, meshed alone") {
+  // Meshed with the outside, a boundary quad has the curve along its diagonal on the
+  // re-entrant side: no position of its nodes makes the buffer hex under it valid, even let go
+  // of the surfaces. Meshed alone (tried since the first way is poor) it is valid, if poor
+  // (min scaled Jacobian 0.048), with the nodes of its bad hexes let go.
   const CutResult r = inside_of_two_cylinders(19);
-  CHECK(r.stats.released_nodes > 0);
   CHECK(r.check.valid());
+  CHECK(r.quality[Metric::kScaledJacobian].min > 0.02);
+  CHECK(r.stats.released_nodes > 0);
+  CHECK(r.stats.released_departure_cells < 0.2);
+}
+
+TEST_CASE("cut models: both sides of the two cylinders at 19 cells (open: flat hexes)",
+          "[!mayfail]") {
+  // With both sides kept there is no other way: the flat hexes of the inside's first way stay.
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 19;
+  options.keep = Keep::kAll;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  CHECK(result->check.valid());
 }
 
 TEST_CASE("cut models: the outside of the cylinder in its bounding box, around its rims") {
