@@ -77,12 +77,10 @@ double greatest_departure(const HexMesh& mesh, const std::vector<ReleasedNode>& 
                           const ProjectionSurfaces& projection) {
   double greatest = 0;
   for (const ReleasedNode& r : released) {
+    const Vec3 p = mesh.node(r.node);
     double nearest = INFINITY;
-    for (int i = 0; i < r.held.num_surfaces; ++i) {
-      const Vec3 p = mesh.node(r.node);
-      nearest =
-          std::min(nearest, (projection.patches()[r.held.surfaces[i]].closest(p).point - p).norm());
-    }
+    for (int i = 0; i < r.held.num_surfaces; ++i)
+      nearest = std::min(nearest, projection.patches()[r.held.surfaces[i]].closest(p).distance);
     greatest = std::max(greatest, nearest);
   }
   return greatest;
