@@ -354,7 +354,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   // The second meshing costs up to five times the first: every gain measured was from below
   // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
   constexpr double kTryOtherWayBelow = 0.45;
-  if (may_try_other_way && first < kTryOtherWayBelow) {
+  const bool try_other_way = may_try_other_way && first < kTryOtherWayBelow;
+  if (try_other_way) {
     const Keep other_way = first_way == Keep::kAll ? options.keep : Keep::kAll;
     KeptPart other = mesh_kept_part(inputs, other_way, fields, true, result);
     if (cancelled) return Status::error("cancelled");
@@ -366,6 +367,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     return Status::error(
         "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
   result.stats = kept.stats;
+  result.stats.meshings = try_other_way ? 2 : 1;
   result.warnings = kept.warnings;
 
   if (!report("check", 0)) return Status::error("cancelled");

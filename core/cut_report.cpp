@@ -62,6 +62,7 @@ nlohmann::json to_json(const CutResult& result, const CutOptions& options) {
         {"nonmanifold_vertices", s.nonmanifold_vertices},
         {"smoothed_nodes", s.smoothed_nodes},
         {"smoothing_passes", s.smoothing_passes},
+        {"meshings", s.meshings},
         {"released_nodes", s.released_nodes},
         {"released_departure_cells", s.released_departure_cells},
         {"hexes", s.final_hexes},

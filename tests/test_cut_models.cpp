@@ -147,6 +147,7 @@ TEST_CASE("cut models: the paper's cases at 20 cells") {
       const MetricStats& sj = r.quality[Metric::kScaledJacobian];
       CHECK(sj.min >= c.min_scaled_jacobian);
       CHECK(r.stats.smoothing_passes == 1);  // no hex below 0.5: smoothed once
+      CHECK(r.stats.meshings == 1);          // no sharp edge in the block: one way only
       if (c.model == "two_cylinders") {
         CHECK(sj.average >= 0.90);
         CHECK(r.quality[Metric::kShape].min >= 0.51);
@@ -270,6 +271,7 @@ TEST_CASE("cut models: the inside of the two cylinders at 19 cells, meshed alone
   // of the surfaces. Meshed alone (tried since the first way is poor) it is valid, if poor
   // (min scaled Jacobian 0.048), with the nodes of its bad hexes let go.
   const CutResult r = inside_of_two_cylinders(19);
+  CHECK(r.stats.meshings == 2);
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min > 0.02);
   CHECK(r.stats.released_nodes > 0);
@@ -302,6 +304,7 @@ TEST_CASE("cut models: the outside of the cylinder in its bounding box, around i
   const CutResult& r = result.value();
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
+  CHECK(r.stats.meshings == 2);
   CHECK(region_volumes(r.mesh).size() == 1);
   const Vec3 size = r.stats.box.size();
   CHECK(mesh_volume(r.mesh) ==
