@@ -30,7 +30,8 @@ browser_tests() {
     bash web/build_and_test.sh
 }
 
-# The Catch2 suite under ASan + UBSan, in build-asan (bounded by SANITIZE_TIMEOUT, 900 s).
+# The Catch2 suite under ASan + UBSan, in build-asan (in two halves, each bounded by
+# SANITIZE_TIMEOUT, 900 s).
 sanitizer_tests() {
   echo "run_all: step sanitizers: Catch2 suite under ASan + UBSan"
   bash tests/run_sanitizers.sh
