@@ -154,9 +154,9 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
 double grade(const HexMesh& mesh) {
   double worst = INFINITY;
   for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    const HexValidity v = hex_validity(mesh.corners(h));
-    if (v.inverted || v.degenerate) return -1;
-    worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+    const HexQuality q = hex_quality(mesh.corners(h));
+    if (q.inverted() || q.degenerate) return -1;
+    worst = std::min(worst, q.scaled_jacobian);
   }
   return worst;
 }
@@ -350,7 +350,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
   KeptPart kept = mesh_kept_part(inputs, first_way, fields, !may_try_other_way, result);
   if (cancelled) return Status::error("cancelled");
-  const double first = grade(kept.fitted.mesh);
+  // A pass over every hex: only where another way may be tried.
+  const double first = may_try_other_way ? grade(kept.fitted.mesh) : INFINITY;
   // The second meshing costs up to five times the first: every gain measured was from below
   // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
   constexpr double kTryOtherWayBelow = 0.45;
