@@ -1,5 +1,7 @@
 #include "core/file_bytes.h"
 
+#include <sys/stat.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -29,13 +31,43 @@ Result<std::string> read_file_bytes(const std::string& path) {
 }
 
 Status write_file_bytes(const std::string& path, const std::string& bytes) {
+  FileSink file;
+  if (Status s = file.open(path); !s) return s;
+  file.write(bytes);
+  return file.close();
+}
+
+FileSink::~FileSink() {
+  if (file_) (void)close();
+}
+
+Status FileSink::open(const std::string& path) {
+  if (file_) (void)close();
+  path_ = path;
+  error_ = 0;
   errno = 0;
-  File file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) return Status::error(path + ": cannot open for writing (" + reason() + ")");
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size();
-  const bool closed = std::fclose(file.release()) == 0;
-  if (!written || !closed) return Status::error(path + ": write failed (" + reason() + ")");
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) return Status::error(path + ": cannot open for writing (" + reason() + ")");
   return Status();
+}
+
+void FileSink::write(const char* data, size_t size) {
+  if (!file_ || error_ != 0 || size == 0) return;
+  errno = 0;
+  if (std::fwrite(data, 1, size, file_) != size) error_ = errno != 0 ? errno : EIO;
+}
+
+Status FileSink::close() {
+  if (!file_) return Status::error(path_ + ": not open for writing");
+  errno = 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (error_ == 0 && !closed) error_ = errno != 0 ? errno : EIO;
+  if (error_ == 0) return Status();
+  // Only a regular file: writing to a device (/dev/full) must not unlink it.
+  struct stat st;
+  if (::stat(path_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) std::remove(path_.c_str());
+  return Status::error(path_ + ": write failed (" + std::strerror(error_) + ")");
 }
 
 std::string file_extension(const std::string& path) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_sink.h"
 #include "core/hex_mesh.h"
 #include "core/status.h"
 
@@ -42,9 +43,17 @@ struct VtkMesh {
 // and within int32.
 Status validate_vtk_input(const HexMesh& mesh, const std::vector<CellField>& fields);
 
-// The file's bytes; requires validate_vtk_input(mesh, fields).ok().
+// The file's bytes, written to `out` as they are made; requires
+// validate_vtk_input(mesh, fields).ok().
+void write_vtk(ByteSink& out, const HexMesh& mesh, const std::vector<CellField>& fields,
+               VtkFormat format);
 std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format);
-// ".vtk": legacy binary; ".vtu": XML with raw appended data.
+// At least the size of the kLegacyBinary or kXmlAppended file: write_vtk allocates its string
+// once (a reallocation would hold the file twice, in the browser's heap too, which never shrinks).
+size_t binary_vtk_size_bound(const HexMesh& mesh, const std::vector<CellField>& fields,
+                             VtkFormat format);
+// ".vtk": legacy binary; ".vtu": XML with raw appended data; written as they are made, the
+// file is never held whole in memory.
 Status write_vtk_file(const std::string& path, const HexMesh& mesh,
                       const std::vector<CellField>& fields);
 

@@ -84,32 +84,32 @@ void store_bytes(int size, const uint64_t* bits, size_t count, char* p) {
   }
 }
 
-// Appends the array's values, each in type_info(a.type).size bytes.
-void append_binary(std::string* out, const OutArray& a, bool big_endian) {
+// Writes the array's values, each in type_info(a.type).size bytes.
+void write_binary(ByteSink& out, const OutArray& a, bool big_endian) {
   const int size = type_info(a.type).size;
-  const size_t start = out->size();
-  out->resize(start + byte_size(a));
-  char* p = &(*out)[start];
   uint64_t bits[kChunk];
+  char bytes[kChunk * 8];
   for (size_t first = 0; first < a.size; first += kChunk) {
     const size_t count = std::min(kChunk, a.size - first);
     a.fill(first, count, bits);
-    char* at = p + first * size;
     if (big_endian) {
-      store_bytes<true>(size, bits, count, at);
+      store_bytes<true>(size, bits, count, bytes);
     } else {
-      store_bytes<false>(size, bits, count, at);
+      store_bytes<false>(size, bits, count, bytes);
     }
+    out.write(bytes, count * size);
   }
 }
 
 // One tuple per line; doubles with 17 significant digits, which read back bit for bit.
-void append_ascii(std::string* out, const OutArray& a) {
+void write_ascii(ByteSink& out, const OutArray& a) {
   char buf[32];
   uint64_t bits[kChunk];
+  std::string text;
   for (size_t first = 0; first < a.size; first += kChunk) {
     const size_t count = std::min(kChunk, a.size - first);
     a.fill(first, count, bits);
+    text.clear();
     for (size_t k = 0; k < count; ++k) {
       if (a.type == ValueType::kFloat64) {
         std::snprintf(buf, sizeof buf, "%.17g", bits_double(bits[k]));
@@ -117,9 +117,10 @@ void append_ascii(std::string* out, const OutArray& a) {
         std::snprintf(buf, sizeof buf, "%lld",
                       static_cast<long long>(static_cast<int64_t>(bits[k])));
       }
-      *out += buf;
-      *out += (first + k + 1) % a.components == 0 ? '\n' : ' ';
+      text += buf;
+      text += (first + k + 1) % a.components == 0 ? '\n' : ' ';
     }
+    out.write(text);
   }
 }
 
@@ -194,49 +195,41 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 
-std::string write_legacy(const HexMesh& mesh, const std::vector<CellField>& fields, bool binary) {
+void write_legacy(ByteSink& out, const HexMesh& mesh, const std::vector<CellField>& fields,
+                  bool binary) {
   const std::string n_hex = std::to_string(mesh.num_hexes());
-  const std::vector<OutArray> cell_data = cell_arrays(mesh, fields);
   // Each cell: its node count, then its nodes.
   const OutArray cells{
       "", ValueType::kInt32, 9, 9 * static_cast<size_t>(mesh.num_hexes()),
       bits_of([&mesh](size_t i) {
         return integer_bits(i % 9 == 0 ? 8 : mesh.hex_verts[i / 9 * 8 + i % 9 - 1]);
       })};
-  const OutArray points = points_array(mesh);
-  const OutArray types = cell_types_array(mesh, ValueType::kInt32);
-  std::string out;
-  if (binary) {
-    size_t bytes = byte_size(points) + byte_size(cells) + byte_size(types) + 256;
-    for (const OutArray& a : cell_data) bytes += byte_size(a) + a.name.size() * 3 + 64;
-    out.reserve(bytes);
-  }
   // Version 4.2 announces the CELLS n size layout, which VTK 9 and ParaView still read.
-  out += "# vtk DataFile Version 4.2\nhexcut mesh\n";
-  out += binary ? "BINARY\n" : "ASCII\n";
-  out += "DATASET UNSTRUCTURED_GRID\n";
+  out.write("# vtk DataFile Version 4.2\nhexcut mesh\n");
+  out.write(binary ? "BINARY\n" : "ASCII\n");
+  out.write("DATASET UNSTRUCTURED_GRID\n");
   auto put = [&](const std::string& header, const OutArray& a) {
-    out += header + "\n";
+    out.write(header + "\n");
     if (binary) {
-      append_binary(&out, a, /*big_endian=*/true);
-      out += "\n";
+      write_binary(out, a, /*big_endian=*/true);
+      out.write("\n");
     } else {
-      append_ascii(&out, a);
+      write_ascii(out, a);
     }
   };
-  put("POINTS " + std::to_string(mesh.num_nodes()) + " double", points);
+  put("POINTS " + std::to_string(mesh.num_nodes()) + " double", points_array(mesh));
   put("CELLS " + n_hex + " " + std::to_string(cells.size), cells);
-  put("CELL_TYPES " + n_hex, types);
-  out += "CELL_DATA " + n_hex + "\n";
-  for (const OutArray& a : cell_data) {
+  put("CELL_TYPES " + n_hex, cell_types_array(mesh, ValueType::kInt32));
+  out.write("CELL_DATA " + n_hex + "\n");
+  for (const OutArray& a : cell_arrays(mesh, fields)) {
     put("SCALARS " + legacy_name(a.name) + " " + type_info(a.type).legacy +
             " 1\nLOOKUP_TABLE default",
         a);
   }
-  return out;
 }
 
-std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields, bool appended) {
+void write_xml(ByteSink& out, const HexMesh& mesh, const std::vector<CellField>& fields,
+               bool appended) {
   // Appended arrays are only described in the body; their bytes follow it, in this order.
   std::vector<OutArray> data;
   size_t data_size = 0;
@@ -252,7 +245,8 @@ std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields,
     } else {
       std::string block;
       append_bytes(&block, byte_size(a), 8, /*big_endian=*/false);
-      append_binary(&block, a, /*big_endian=*/false);
+      StringSink block_sink(block);
+      write_binary(block_sink, a, /*big_endian=*/false);
       body += " format=\"binary\">\n" + indent + "  " + base64_encode(block) + "\n" + indent +
               "</DataArray>\n";
     }
@@ -275,24 +269,23 @@ std::string write_xml(const HexMesh& mesh, const std::vector<CellField>& fields,
   for (OutArray& a : cell_arrays(mesh, fields)) put(std::move(a), in4);
   body += "      </CellData>\n    </Piece>\n";
 
-  const std::string head =
+  out.write(
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n"
-      "  <UnstructuredGrid>\n";
-  std::string out;
-  out.reserve(head.size() + body.size() + data_size + 128);
-  out += head + body + "  </UnstructuredGrid>\n";
+      "  <UnstructuredGrid>\n");
+  out.write(body + "  </UnstructuredGrid>\n");
   if (appended) {
-    out += "  <AppendedData encoding=\"raw\">\n   _";
+    out.write("  <AppendedData encoding=\"raw\">\n   _");
     for (const OutArray& a : data) {
-      append_bytes(&out, byte_size(a), 8, /*big_endian=*/false);
-      append_binary(&out, a, /*big_endian=*/false);
+      std::string size;
+      append_bytes(&size, byte_size(a), 8, /*big_endian=*/false);
+      out.write(size);
+      write_binary(out, a, /*big_endian=*/false);
     }
-    out += "\n  </AppendedData>\n";
+    out.write("\n  </AppendedData>\n");
   }
-  out += "</VTKFile>\n";
-  return out;
+  out.write("</VTKFile>\n");
 }
 
 }  // namespace
@@ -335,18 +328,39 @@ Status validate_vtk_input(const HexMesh& mesh, const std::vector<CellField>& fie
   return Status();
 }
 
-std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format) {
+void write_vtk(ByteSink& out, const HexMesh& mesh, const std::vector<CellField>& fields,
+               VtkFormat format) {
   switch (format) {
     case VtkFormat::kLegacyBinary:
-      return write_legacy(mesh, fields, /*binary=*/true);
+      return write_legacy(out, mesh, fields, /*binary=*/true);
     case VtkFormat::kLegacyAscii:
-      return write_legacy(mesh, fields, /*binary=*/false);
+      return write_legacy(out, mesh, fields, /*binary=*/false);
     case VtkFormat::kXmlAppended:
-      return write_xml(mesh, fields, /*appended=*/true);
+      return write_xml(out, mesh, fields, /*appended=*/true);
     case VtkFormat::kXmlBase64:
-      return write_xml(mesh, fields, /*appended=*/false);
+      return write_xml(out, mesh, fields, /*appended=*/false);
   }
-  return "";
+}
+
+size_t binary_vtk_size_bound(const HexMesh& mesh, const std::vector<CellField>& fields,
+                             VtkFormat format) {
+  // Per hex, the legacy file's 9 Int32 and type or the XML's 8 Int64, offset and UInt8 type,
+  // then the region; per array, its header or description, names escaped (at most 6 bytes a
+  // character).
+  const size_t n_hex = static_cast<size_t>(mesh.num_hexes());
+  size_t bytes = 24 * static_cast<size_t>(mesh.num_nodes()) +
+                 (format == VtkFormat::kLegacyBinary ? 40 : 73) * n_hex + 4 * n_hex + 8 * 512;
+  for (const CellField& f : fields) bytes += 8 * f.values.size() + 6 * f.name.size() + 512;
+  return bytes;
+}
+
+std::string write_vtk(const HexMesh& mesh, const std::vector<CellField>& fields, VtkFormat format) {
+  std::string bytes;
+  if (format == VtkFormat::kLegacyBinary || format == VtkFormat::kXmlAppended)
+    bytes.reserve(binary_vtk_size_bound(mesh, fields, format));
+  StringSink out(bytes);
+  write_vtk(out, mesh, fields, format);
+  return bytes;
 }
 
 Status write_vtk_file(const std::string& path, const HexMesh& mesh,
@@ -357,8 +371,10 @@ Status write_vtk_file(const std::string& path, const HexMesh& mesh,
   }
   if (Status s = validate_vtk_input(mesh, fields); !s)
     return Status::error(path + ": " + s.message());
-  const VtkFormat format = ext == ".vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended;
-  return write_file_bytes(path, write_vtk(mesh, fields, format));
+  FileSink file;
+  if (Status s = file.open(path); !s) return s;
+  write_vtk(file, mesh, fields, ext == ".vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended);
+  return file.close();
 }
 
 }  // namespace hexcut

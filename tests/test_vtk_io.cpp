@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <random>
 
 #include "core/base64.h"
 #include "core/byte_order.h"
+#include "core/file_bytes.h"
 #include "core/grid.h"
 #include "core/vtk_io.h"
 
@@ -393,4 +395,54 @@ TEST_CASE("vtk: files on disk round-trip by extension") {
   auto missing = read_vtk_file("no-such-file.vtu");
   REQUIRE_FALSE(missing.ok());
   CHECK(contains(missing.message(), "no-such-file.vtu: cannot open for reading"));
+}
+
+TEST_CASE("vtk: a file is streamed with the bytes write_vtk makes in memory") {
+  // 8000 hexes: the connectivity's 64000 values span many of the writer's chunks.
+  const HexMesh mesh =
+      make_grid_mesh(grid_spec(Box{Vec3::Zero(), Vec3(2, 1, 1)}, 40, 20, 10).value());
+  REQUIRE(mesh.num_hexes() == 8000);
+  const std::vector<CellField> fields{{"index", std::vector<double>(8000, 7.0), true},
+                                      {"value", std::vector<double>(8000, 0.1), false}};
+  for (auto [path, format] : {std::pair{"test_vtk_io_stream.vtk", VtkFormat::kLegacyBinary},
+                              std::pair{"test_vtk_io_stream.vtu", VtkFormat::kXmlAppended}}) {
+    REQUIRE(write_vtk_file(path, mesh, fields).ok());
+    auto bytes = read_file_bytes(path);
+    REQUIRE(bytes.ok());
+    CHECK(bytes.value() == write_vtk(mesh, fields, format));
+    std::remove(path);
+  }
+}
+
+TEST_CASE("vtk: the binary files fit the size write_vtk reserves for them") {
+  const HexMesh mesh =
+      make_grid_mesh(grid_spec(Box{Vec3::Zero(), Vec3(2, 1, 1)}, 40, 20, 10).value());
+  const std::string quoted(40, '"');  // each character escaped to 6 in the XML
+  const std::vector<std::vector<CellField>> field_sets{
+      {},
+      {{"shape", std::vector<double>(8000, 0.5), false},
+       {"scaled_jacobian", std::vector<double>(8000, 0.5), false}},
+      {{"invalid", std::vector<double>(8000, 1.0), true},
+       {quoted, std::vector<double>(8000, 2.0), false}}};
+  for (const auto& fields : field_sets)
+    for (VtkFormat format : {VtkFormat::kLegacyBinary, VtkFormat::kXmlAppended}) {
+      const std::string bytes = write_vtk(mesh, fields, format);
+      CHECK(bytes.size() <= binary_vtk_size_bound(mesh, fields, format));
+      CHECK(bytes.size() > binary_vtk_size_bound(mesh, fields, format) * 9 / 10);
+    }
+}
+
+TEST_CASE("vtk: a write that fails part way is reported with its reason") {
+  // /dev/full takes the open and refuses the bytes (ENOSPC); it must stay where it is.
+  if (!std::ifstream("/dev/full")) {
+    WARN("no /dev/full on this machine: the failing write is not tested");
+    return;
+  }
+  FileSink file;
+  REQUIRE(file.open("/dev/full").ok());
+  file.write(std::string(1 << 20, 'x'));
+  const Status s = file.close();
+  REQUIRE_FALSE(s.ok());
+  CHECK(contains(s.message(), "/dev/full: write failed (No space left on device)"));
+  CHECK(std::ifstream("/dev/full").good());
 }

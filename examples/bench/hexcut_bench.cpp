@@ -52,8 +52,9 @@ const cli::Command kBenchCommand = {
     "Cuts the block with each case's cutter at each resolution, once with smoothing (K\n"
     "sweeps, the core's default unless --smooth) and once without, each run in a fresh\n"
     "process, and prints the time per stage (export = the .vtu with its cell arrays, which\n"
-    "the check evaluates, written to memory), the total, grid hexes per second and the peak\n"
-    "resident memory (VmHWM) per grid hex. Cases: cylinder, two_cylinders, torus (keep\n"
+    "the check evaluates, made as the CLI streams it to its file, but counted instead of\n"
+    "written), the total, grid hexes per second and the peak resident memory (VmHWM) per\n"
+    "grid hex. Cases: cylinder, two_cylinders, torus (keep\n"
     "outside), sphere (keep inside).",
     0,
     0,
@@ -137,6 +138,13 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// The export's bytes, counted: the file is made as the CLI streams it, without the disk's time.
+struct ByteCounter : ByteSink {
+  size_t bytes = 0;
+  void write(const char*, size_t size) override { bytes += size; }
+  using ByteSink::write;
+};
+
 // CPU time per stage, split at the progress reports that open each stage: the core's own
 // timings are wall-clock time, which the other users of a shared machine inflate. Time before
 // the first report counts to the first stage.
@@ -178,7 +186,8 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
   const int64_t peak_cut = peak_resident_bytes();
   cpu.report("export");
   const auto export_start = Clock::now();
-  const std::string vtu = write_vtk(result->mesh, result->cell_fields, VtkFormat::kXmlAppended);
+  ByteCounter vtu;
+  write_vtk(vtu, result->mesh, result->cell_fields, VtkFormat::kXmlAppended);
   const double export_seconds = seconds_since(export_start);
   cpu.report("");
   const double wall = seconds_since(start);
@@ -206,7 +215,7 @@ Result<json> run_one(const Case& c, int64_t cells, int64_t smooth, const Setting
               {"hexes", st.final_hexes},
               {"nodes", st.final_nodes},
               {"valid", result->check.valid()},
-              {"vtu_bytes", vtu.size()},
+              {"vtu_bytes", vtu.bytes},
               {"stages", stages},
               {"total_seconds", total},
               {"cpu_stages", cpu_stages},
