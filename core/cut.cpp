@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -106,7 +107,8 @@ bool closed_cutter_has_crease(const std::vector<TriSurface>& cutters, const Box&
 // their creases (the edge is rounded off there), and where hexes are still bad, of their
 // surfaces; the mesh is smoothed again after each (also for hexes of a side to be removed: it
 // holds the kept one while smoothing).
-void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projection,
+// Returns whether the smoothing left bad hexes (which the releases may or may not have mended).
+bool release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projection,
                           const UnionBoundary& unions, const GridSpec& grid,
                           const SmoothOptions& smooth, const ProgressFn& report, CutStats& stats,
                           std::vector<std::string>& warnings) {
@@ -115,9 +117,11 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
         smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report)
             .passes;
   };
+  bool had_bad_hexes = false;
   if (projection.has_creases()) {
-    const int64_t released =
-        release_creases(nodes_near_bad_hexes(fitted.mesh, 2), projection, fitted.constraints);
+    const std::vector<int32_t> near_bad = nodes_near_bad_hexes(fitted.mesh, 2);
+    had_bad_hexes = !near_bad.empty();
+    const int64_t released = release_creases(near_bad, projection, fitted.constraints);
     if (released > 0) {
       warnings.push_back(std::to_string(released) +
                          " nodes near invalid hexes let go of their crease (the edge is rounded "
@@ -128,9 +132,10 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
   // Then the nodes of the bad hexes let go of their surfaces; back on their constraints after
   // the smoothing, they come as close to the surface as the hexes allow. (Releasing the ring of
   // nodes around them too untangled none of the cuts that this leaves invalid.)
-  const std::vector<ReleasedNode> released =
-      release_surfaces(nodes_near_bad_hexes(fitted.mesh, 0), fitted.constraints);
-  if (released.empty()) return;
+  const std::vector<int32_t> near_bad = nodes_near_bad_hexes(fitted.mesh, 0);
+  had_bad_hexes |= !near_bad.empty();
+  const std::vector<ReleasedNode> released = release_surfaces(near_bad, fitted.constraints);
+  if (released.empty()) return had_bad_hexes;
   resmooth();
   std::vector<int32_t> nodes;
   for (const ReleasedNode& r : released) {
@@ -147,6 +152,7 @@ void release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projecti
                 "from it there by up to %.2g cells)",
                 released.size(), stats.released_departure_cells);
   warnings.push_back(text);
+  return true;
 }
 
 // The worst scaled Jacobian of `mesh`, or -1 with an inverted or degenerate hex (whose scaled
@@ -165,6 +171,7 @@ struct KeptPart {
   FittedMesh fitted;  // the hexes kept, smoothed
   CutStats stats;
   std::vector<std::string> warnings;
+  bool had_bad_hexes = false;  // after the smoothing, before the releases (either side)
 };
 
 struct MeshingInputs {
@@ -217,14 +224,93 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
     if (in.cancelled) return part;
     part.stats.smoothed_nodes = s.band_nodes;
     part.stats.smoothing_passes = s.passes;
-    release_and_resmooth(part.fitted, in.projection, in.unions, in.grid, smooth, in.report,
-                         part.stats, part.warnings);
+    part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
+                                              smooth, in.report, part.stats, part.warnings);
   }
   if (mesh_keep != in.options.keep) remove_unkept_hexes(part.fitted, in.options.keep);
   part.stats.buffer_hexes = part.fitted.buffer_hexes;
   part.stats.removed_hexes = part.fitted.removed_hexes;
   in.clock.end("smooth");
   return part;
+}
+
+// How the kept part may be meshed (see cut()): first `first_way`; where `may_try_other_way`
+// and the first is poor, the other way too.
+struct Ways {
+  Keep first_way;
+  bool may_try_other_way;
+};
+
+// The kept part meshed the first way and, where that is poor and the other way may be tried,
+// the other way too: the better of the two by the worst hex. Uses up `fields`; adds the ways
+// tried to `meshings`.
+KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<GridField>& fields,
+                       const CutResult& so_far, int64_t& meshings) {
+  KeptPart kept = mesh_kept_part(in, ways.first_way, fields, !ways.may_try_other_way, so_far);
+  ++meshings;
+  // A pass over every hex: only where another way may be tried.
+  const double first = in.cancelled || !ways.may_try_other_way ? INFINITY : grade(kept.fitted.mesh);
+  // The second meshing costs up to five times the first: every gain measured was from below
+  // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
+  constexpr double kTryOtherWayBelow = 0.45;
+  if (first >= kTryOtherWayBelow) {
+    fields.clear();
+    return kept;
+  }
+  const Keep other_way = ways.first_way == Keep::kAll ? in.options.keep : Keep::kAll;
+  KeptPart other = mesh_kept_part(in, other_way, fields, true, so_far);
+  ++meshings;
+  if (!in.cancelled && other.fitted.mesh.num_hexes() > 0 && grade(other.fitted.mesh) > first)
+    return other;
+  return kept;
+}
+
+// The smoother's path is fragile where a cut is hard: a mesh it leaves invalid, or with flat
+// hexes that only their nodes let go of the surface could mend, is often better with another
+// number of Laplacian sweeps (the two cylinders at 19 cells: kept whole INVALID with 20, valid
+// with 5, 10, 15, 25, 30 or 40, 0.40 at 30; their inside 0.048 with 20, 0.41 with 30). Such a
+// `kept` part is meshed again, its cutters classified anew (their fields are gone once
+// fitted), with 1.5 times the sweeps, then half, until one is above kMeshAgainBelow; the best
+// by the worst hex is kept, with a warning that gives each result. False when cancelled.
+bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
+                        const std::function<std::vector<GridField>()>& classify,
+                        const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
+  constexpr double kMeshAgainBelow = 0.2;
+  if (!kept.had_bad_hexes) return true;
+  double best = grade(kept.fitted.mesh);
+  auto worst_text = [](double g) {
+    if (g < 0) return std::string("INVALID");
+    char text[40];
+    std::snprintf(text, sizeof text, "worst scaled Jacobian %.3f", g);
+    return std::string(text);
+  };
+  const int32_t sweeps_given = in.options.smooth_iterations;
+  std::string note = "smoothing with " + std::to_string(sweeps_given) +
+                     " Laplacian sweeps left inverted or flat hexes (in the end " +
+                     worst_text(best) + ")";
+  bool again = false;
+  for (const int32_t sweeps : {sweeps_given * 3 / 2, sweeps_given / 2}) {
+    if (best >= kMeshAgainBelow || sweeps < 1 || sweeps == sweeps_given) continue;
+    CutOptions options = in.options;
+    options.smooth_iterations = sweeps;
+    const MeshingInputs inputs{in.grid, in.sides,  in.unions,    in.projection,
+                               options, in.report, in.cancelled, in.clock};
+    std::vector<GridField> fields = classify();
+    in.clock.end("classify");
+    KeptPart part = mesh_best_way(inputs, ways, fields, so_far, meshings);
+    if (in.cancelled) return false;
+    const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+    note += std::string(again ? ", " : "; meshed again ") + "with " + std::to_string(sweeps) +
+            ": " + worst_text(g);
+    again = true;
+    if (g > best) {
+      best = g;
+      kept = std::move(part);
+      note += ", kept";
+    }
+  }
+  if (again) kept.warnings.push_back(note);
+  return true;
 }
 
 }  // namespace
@@ -310,11 +396,15 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   queries.reserve(cutters.size());
   for (const TriSurface& c : cutters) queries.emplace_back(c);
   const double band = 1.05 * grid.spacing().norm();
-  std::vector<GridField> fields;
-  for (size_t c = 0; c < cutters.size(); ++c) {
-    if (!report("classify", static_cast<double>(c) / cutters.size())) break;
-    fields.push_back(compute_grid_field(grid, queries[c], band));
-  }
+  auto classify = [&] {
+    std::vector<GridField> fields;
+    for (size_t c = 0; c < cutters.size(); ++c) {
+      if (!report("classify", static_cast<double>(c) / cutters.size())) break;
+      fields.push_back(compute_grid_field(grid, queries[c], band));
+    }
+    return fields;
+  };
+  std::vector<GridField> fields = classify();
   if (cancelled) return Status::error("cancelled");
   if (Status s = check_cutters_change_cells(pieces, grid, fields, result.warnings); !s) return s;
   clock.end("classify");
@@ -348,27 +438,17 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
        (options.keep == Keep::kInside &&
         closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
   const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
-  KeptPart kept = mesh_kept_part(inputs, first_way, fields, !may_try_other_way, result);
+  const Ways ways{first_way, may_try_other_way};
+  int64_t meshings = 0;
+  KeptPart kept = mesh_best_way(inputs, ways, fields, result, meshings);
   if (cancelled) return Status::error("cancelled");
-  // A pass over every hex: only where another way may be tried.
-  const double first = may_try_other_way ? grade(kept.fitted.mesh) : INFINITY;
-  // The second meshing costs up to five times the first: every gain measured was from below
-  // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
-  constexpr double kTryOtherWayBelow = 0.45;
-  const bool try_other_way = may_try_other_way && first < kTryOtherWayBelow;
-  if (try_other_way) {
-    const Keep other_way = first_way == Keep::kAll ? options.keep : Keep::kAll;
-    KeptPart other = mesh_kept_part(inputs, other_way, fields, true, result);
-    if (cancelled) return Status::error("cancelled");
-    if (other.fitted.mesh.num_hexes() > 0 && grade(other.fitted.mesh) > first)
-      kept = std::move(other);
-  }
-  fields.clear();
   if (kept.fitted.mesh.num_hexes() == 0)
     return Status::error(
         "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
+  if (!mesh_again_if_poor(inputs, ways, classify, result, kept, meshings))
+    return Status::error("cancelled");
   result.stats = kept.stats;
-  result.stats.meshings = try_other_way ? 2 : 1;
+  result.stats.meshings = meshings;
   result.warnings = kept.warnings;
 
   if (!report("check", 0)) return Status::error("cancelled");

@@ -59,7 +59,9 @@ struct CutStats {
   int64_t nonmanifold_vertices = 0;  // grid vertices the repair could not fix (0 normally)
   int64_t smoothed_nodes = 0;        // nodes in the smoothing band
   int64_t smoothing_passes = 0;      // over the band (see smooth_mesh and the crease release)
-  int64_t meshings = 0;  // ways the kept part was meshed: 2 where the other way was tried too
+  // Times the kept part was meshed: 2 where the other way was tried too, more where an invalid
+  // mesh was meshed again with other numbers of Laplacian sweeps.
+  int64_t meshings = 0;
   // Nodes near hexes left invalid that let go of the cutting surface to untangle them, and
   // the greatest distance from it, in cells, where they came back to (core/constraint_release.h).
   int64_t released_nodes = 0;

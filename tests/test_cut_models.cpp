@@ -265,22 +265,24 @@ TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   }));
 }
 
-TEST_CASE("cut models: the inside of the two cylinders at 19 cells, meshed alone") {
+TEST_CASE("cut models: the inside of the two cylinders at 19 cells, meshed again") {
   // Meshed with the outside, a boundary quad has the curve along its diagonal on the
-  // re-entrant side: no position of its nodes makes the buffer hex under it valid, even let go
-  // of the surfaces. Meshed alone (tried since the first way is poor) it is valid, if poor
-  // (min scaled Jacobian 0.048), with the nodes of its bad hexes let go.
+  // re-entrant side and the buffer hex under it stays flat, even with its nodes let go of the
+  // surfaces; meshed alone (tried since the first way is poor) it is valid but poor (min
+  // scaled Jacobian 0.048). Both ways again with 30 Laplacian sweeps instead of 20: 0.41.
   const CutResult r = inside_of_two_cylinders(19);
-  CHECK(r.stats.meshings == 2);
+  CHECK(r.stats.meshings == 4);
   CHECK(r.check.valid());
-  CHECK(r.quality[Metric::kScaledJacobian].min > 0.02);
-  CHECK(r.stats.released_nodes > 0);
-  CHECK(r.stats.released_departure_cells < 0.2);
+  CHECK(r.quality[Metric::kScaledJacobian].min > 0.3);
+  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("(in the end worst scaled Jacobian 0.048); meshed again with 30") !=
+           std::string::npos;
+  }));
 }
 
-TEST_CASE("cut models: both sides of the two cylinders at 19 cells (open: flat hexes)",
-          "[!mayfail]") {
-  // With both sides kept there is no other way: the flat hexes of the inside's first way stay.
+TEST_CASE("cut models: both sides of the two cylinders at 19 cells, meshed again") {
+  // With both sides kept there is no other way; with 20 Laplacian sweeps flat hexes stay at
+  // the curve, even with their nodes let go of the surfaces. Meshed again with 30, valid.
   auto set = load_cutters(kModels + "/two_cylinders.glb");
   REQUIRE(set.ok());
   CutOptions options;
@@ -289,7 +291,15 @@ TEST_CASE("cut models: both sides of the two cylinders at 19 cells (open: flat h
   options.keep = Keep::kAll;
   auto result = cut(set->surfaces, options);
   REQUIRE(result.ok());
-  CHECK(result->check.valid());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.stats.meshings == 2);
+  CHECK(r.quality[Metric::kScaledJacobian].min > 0.3);
+  CHECK(region_volumes(r.mesh).size() == 2);
+  CHECK(mesh_volume(r.mesh) == Approx(1.0).epsilon(1e-9));
+  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("meshed again with 30: worst scaled Jacobian") != std::string::npos;
+  }));
 }
 
 TEST_CASE("cut models: the outside of the cylinder in its bounding box, around its rims") {
