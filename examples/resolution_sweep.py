@@ -47,7 +47,7 @@ def main():
     lo, hi = (int(x) for x in a.cells.split('-'))
     hexcut = os.path.join(ROOT, os.environ.get('HEXCUT_BUILD_DIR', 'build'), 'examples', 'cli',
                           'hexcut')
-    print(f'| model | keep | cuts | invalid | min SJ worst (cells) | median | best |')
+    print('| model | keep | cuts | invalid | min SJ worst (cells) | median | best |')
     print('|---|---|---|---|---|---|---|')
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, 'mesh.vtu')

@@ -54,8 +54,7 @@ const cli::Command kBenchCommand = {
     "process, and prints the time per stage (export = the .vtu with its cell arrays, which\n"
     "the check evaluates, made as the CLI streams it to its file, but counted instead of\n"
     "written), the total, grid hexes per second and the peak resident memory (VmHWM) per\n"
-    "grid hex. Cases: cylinder, two_cylinders, torus (keep\n"
-    "outside), sphere (keep inside).",
+    "grid hex. Cases: cylinder, two_cylinders, torus (keep outside), sphere (keep inside).",
     0,
     0,
     {{"--cells", nullptr, "N,N,...", "cells along the box's longest side (default 20,40,80)"},
