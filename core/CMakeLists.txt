@@ -30,6 +30,7 @@ add_library(hexcut_core
   parallel.cpp
   # The cutting pipeline.
   cut.cpp
+  kept_part_meshing.cpp
   cut_guards.cpp
   cut_report.cpp
   cell_labels.cpp

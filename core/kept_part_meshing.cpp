@@ -1,0 +1,191 @@
+#include "core/kept_part_meshing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/constraint_release.h"
+#include "core/mesh_smooth.h"
+#include "core/quality_metrics.h"
+
+namespace hexcut {
+namespace {
+
+// Where the smoothed mesh keeps inverted or degenerate hexes, the nodes around them let go of
+// their creases (the edge is rounded off there), and where hexes are still bad, of their
+// surfaces; the mesh is smoothed again after each (also for hexes of a side to be removed: it
+// holds the kept one while smoothing).
+// Returns whether the smoothing left bad hexes (which the releases may or may not have mended).
+bool release_and_resmooth(FittedMesh& fitted, const ProjectionSurfaces& projection,
+                          const UnionBoundary& unions, const GridSpec& grid,
+                          const SmoothOptions& smooth, const ProgressFn& report, CutStats& stats,
+                          std::vector<std::string>& warnings) {
+  auto resmooth = [&] {
+    stats.smoothing_passes +=
+        smooth_mesh(fitted.mesh, fitted.constraints, projection, unions, grid.box, smooth, report)
+            .passes;
+  };
+  bool had_bad_hexes = false;
+  if (projection.has_creases()) {
+    const std::vector<int32_t> near_bad = nodes_near_bad_hexes(fitted.mesh, 2);
+    had_bad_hexes = !near_bad.empty();
+    const int64_t released = release_creases(near_bad, projection, fitted.constraints);
+    if (released > 0) {
+      warnings.push_back(std::to_string(released) +
+                         " nodes near invalid hexes let go of their crease (the edge is rounded "
+                         "off there)");
+      resmooth();
+    }
+  }
+  // Then the nodes of the bad hexes let go of their surfaces; back on their constraints after
+  // the smoothing, they come as close to the surface as the hexes allow. (Releasing the ring of
+  // nodes around them too untangled none of the cuts that this leaves invalid.)
+  const std::vector<int32_t> near_bad = nodes_near_bad_hexes(fitted.mesh, 0);
+  had_bad_hexes |= !near_bad.empty();
+  const std::vector<ReleasedNode> released = release_surfaces(near_bad, fitted.constraints);
+  if (released.empty()) return had_bad_hexes;
+  resmooth();
+  std::vector<int32_t> nodes;
+  for (const ReleasedNode& r : released) {
+    fitted.constraints[r.node] = r.held;
+    nodes.push_back(r.node);
+  }
+  pull_onto_constraints(fitted.mesh, fitted.constraints, projection, grid.box, nodes, smooth);
+  stats.released_nodes = static_cast<int64_t>(released.size());
+  stats.released_departure_cells =
+      greatest_departure(fitted.mesh, released, projection) / grid.spacing().maxCoeff();
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "%zu nodes near invalid hexes let go of the cutting surface (the mesh departs "
+                "from it there by up to %.2g cells)",
+                released.size(), stats.released_departure_cells);
+  warnings.push_back(text);
+  return true;
+}
+
+// The worst scaled Jacobian of `mesh`, or -1 with an inverted or degenerate hex (whose scaled
+// Jacobian can still be positive); +inf for no hexes.
+double grade(const HexMesh& mesh) {
+  double worst = INFINITY;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    const HexQuality q = hex_quality(mesh.corners(h));
+    if (q.inverted() || q.degenerate) return -1;
+    worst = std::min(worst, q.scaled_jacobian);
+  }
+  return worst;
+}
+
+// The grid's cells labelled, fitted to the cutters and smoothed as `mesh_keep` (the side kept,
+// or all), then the side options.keep; its counts and warnings add to those of `so_far`.
+// `fields` are cleared once fitted when this is their `last_fit`. Stops when cancelled.
+KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<GridField>& fields,
+                        bool last_fit, const CutResult& so_far) {
+  KeptPart part;
+  part.stats = so_far.stats;
+  part.warnings = so_far.warnings;
+  if (!in.report("label", 0)) return part;
+  const CellLabels labels = label_cells(in.grid, fields, in.sides, mesh_keep);
+  part.stats.relabelled_cells = labels.relabelled;
+  part.stats.nonmanifold_vertices = labels.unresolved;
+  if (labels.unresolved > 0)
+    part.warnings.push_back(std::to_string(labels.unresolved) +
+                            " grid vertices stay non-manifold after the repair");
+  in.clock.end("label");
+
+  if (!in.report("move", 0)) return part;
+  FitOptions fit_options;
+  fit_options.keep = mesh_keep;
+  fit_options.buffer = in.options.buffer;
+  part.fitted =
+      fit_mesh(in.grid, labels, fields, in.sides, in.unions, in.projection, fit_options, [&] {
+        in.clock.end("move");
+        in.report("buffer", 0);
+      });
+  if (last_fit) fields.clear();
+  part.stats.moved_nodes = part.fitted.moved_nodes;
+  in.clock.end("buffer");
+  if (in.cancelled || part.fitted.mesh.num_hexes() == 0) return part;
+
+  if (in.options.smooth_iterations > 0) {
+    SmoothOptions smooth;
+    smooth.laplacian_iterations = in.options.smooth_iterations;
+    const SmoothStats s = smooth_mesh(part.fitted.mesh, part.fitted.constraints, in.projection,
+                                      in.unions, in.grid.box, smooth, in.report);
+    if (in.cancelled) return part;
+    part.stats.smoothed_nodes = s.band_nodes;
+    part.stats.smoothing_passes = s.passes;
+    part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
+                                              smooth, in.report, part.stats, part.warnings);
+  }
+  if (mesh_keep != in.options.keep) remove_unkept_hexes(part.fitted, in.options.keep);
+  part.stats.buffer_hexes = part.fitted.buffer_hexes;
+  part.stats.removed_hexes = part.fitted.removed_hexes;
+  in.clock.end("smooth");
+  return part;
+}
+
+}  // namespace
+
+KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<GridField>& fields,
+                       const CutResult& so_far, int64_t& meshings) {
+  KeptPart kept = mesh_kept_part(in, ways.first_way, fields, !ways.may_try_other_way, so_far);
+  ++meshings;
+  // A pass over every hex: only where another way may be tried.
+  const double first = in.cancelled || !ways.may_try_other_way ? INFINITY : grade(kept.fitted.mesh);
+  // The second meshing costs up to five times the first: every gain measured was from below
+  // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
+  constexpr double kTryOtherWayBelow = 0.45;
+  if (first >= kTryOtherWayBelow) {
+    fields.clear();
+    return kept;
+  }
+  const Keep other_way = ways.first_way == Keep::kAll ? in.options.keep : Keep::kAll;
+  KeptPart other = mesh_kept_part(in, other_way, fields, true, so_far);
+  ++meshings;
+  if (!in.cancelled && other.fitted.mesh.num_hexes() > 0 && grade(other.fitted.mesh) > first)
+    return other;
+  return kept;
+}
+
+bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
+                        const std::function<std::vector<GridField>()>& classify,
+                        const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
+  constexpr double kMeshAgainBelow = 0.2;
+  if (!kept.had_bad_hexes) return true;
+  double best = grade(kept.fitted.mesh);
+  auto worst_text = [](double g) {
+    if (g < 0) return std::string("INVALID");
+    char text[40];
+    std::snprintf(text, sizeof text, "worst scaled Jacobian %.3f", g);
+    return std::string(text);
+  };
+  const int32_t sweeps_given = in.options.smooth_iterations;
+  std::string note = "smoothing with " + std::to_string(sweeps_given) +
+                     " Laplacian sweeps left inverted or flat hexes (in the end " +
+                     worst_text(best) + ")";
+  bool again = false;
+  for (const int32_t sweeps : {sweeps_given * 3 / 2, sweeps_given / 2}) {
+    if (best >= kMeshAgainBelow || sweeps < 1 || sweeps == sweeps_given) continue;
+    CutOptions options = in.options;
+    options.smooth_iterations = sweeps;
+    const MeshingInputs inputs{in.grid, in.sides,  in.unions,    in.projection,
+                               options, in.report, in.cancelled, in.clock};
+    std::vector<GridField> fields = classify();
+    in.clock.end("classify");
+    KeptPart part = mesh_best_way(inputs, ways, fields, so_far, meshings);
+    if (in.cancelled) return false;
+    const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+    note += std::string(again ? ", " : "; meshed again ") + "with " + std::to_string(sweeps) +
+            ": " + worst_text(g);
+    again = true;
+    if (g > best) {
+      best = g;
+      kept = std::move(part);
+      note += ", kept";
+    }
+  }
+  if (again) kept.warnings.push_back(note);
+  return true;
+}
+
+}  // namespace hexcut

@@ -1,0 +1,66 @@
+// Meshing the part kept by a cut: the grid's cells labelled, fitted to the cutters and
+// smoothed, bad hexes released; the ways it may be meshed (alone, or with the other side while
+// smoothing) and meshing it again where the smoother left it poor (see cut() in core/cut.cpp).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/cell_labels.h"
+#include "core/cut.h"
+#include "core/fit_mesh.h"
+#include "core/grid.h"
+#include "core/grid_field.h"
+#include "core/projection_surfaces.h"
+#include "core/stage_clock.h"
+#include "core/union_boundary.h"
+
+namespace hexcut {
+
+// The kept part as one meshing left it.
+struct KeptPart {
+  FittedMesh fitted;  // the hexes kept, smoothed
+  CutStats stats;
+  std::vector<std::string> warnings;
+  bool had_bad_hexes = false;  // after the smoothing, before the releases (either side)
+};
+
+// What every meshing of the kept part works from.
+struct MeshingInputs {
+  const GridSpec& grid;
+  const std::vector<SideField>& sides;
+  const UnionBoundary& unions;
+  const ProjectionSurfaces& projection;
+  const CutOptions& options;
+  const ProgressFn& report;
+  const bool& cancelled;
+  StageClock& clock;
+};
+
+// How the kept part may be meshed (see cut()): first `first_way`; where `may_try_other_way`
+// and the first is poor, the other way too.
+struct Ways {
+  Keep first_way;
+  bool may_try_other_way;
+};
+
+// The kept part meshed the first way and, where that is poor and the other way may be tried,
+// the other way too: the better of the two by the worst hex. Uses up `fields`; adds the ways
+// tried to `meshings`.
+KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<GridField>& fields,
+                       const CutResult& so_far, int64_t& meshings);
+
+// The smoother's path is fragile where a cut is hard: a mesh it leaves invalid, or with flat
+// hexes that only their nodes let go of the surface could mend, is often better with another
+// number of Laplacian sweeps (the two cylinders at 19 cells: kept whole INVALID with 20, valid
+// with 5, 10, 15, 25, 30 or 40, 0.40 at 30; their inside 0.048 with 20, 0.41 with 30). Such a
+// `kept` part is meshed again, its cutters classified anew (their fields are gone once
+// fitted), with 1.5 times the sweeps, then half, until one is above kMeshAgainBelow; the best
+// by the worst hex is kept, with a warning that gives each result. False when cancelled.
+bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
+                        const std::function<std::vector<GridField>()>& classify,
+                        const CutResult& so_far, KeptPart& kept, int64_t& meshings);
+
+}  // namespace hexcut
