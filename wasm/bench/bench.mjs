@@ -1,9 +1,12 @@
 // The benchmark of examples/bench/hexcut_bench.cpp through the JS API under Node: the same
-// cases, resolutions and table, each run in a fresh Node process. With --native FILE (the
-// native benchmark's --save output of the same run) it adds the wasm/native time ratios.
+// cases, resolutions and table, each run in a fresh Node process. With --native-bench PATH
+// (the native hexcut_bench) each row is also run natively just before, and the native table
+// and the wasm/native time ratios of those pairs are printed too: the shared machine's speed
+// drifts over minutes, so the two runs of a ratio are made back to back.
 //
 //   node wasm/bench/bench.mjs [--cells 20,40,80] [--cases NAME,...] [--box X0,...,Z1]
-//                             [--smooth K] [--json] [--native native.json]
+//                             [--smooth K] [--json] [--native-bench PATH]
+// --json prints the runs as an array, or {native, wasm} with --native-bench.
 // HEXCUT_WASM_DIR: the module to run (default build-wasm/wasm).
 //
 // Stages as natively: the core's timings (wall clock), export = toVTK('vtu') with the quality
@@ -34,7 +37,7 @@ function parseArgs(argv) {
       case '--box': a.box = numbers(value()); break;
       case '--smooth': a.smooth = Number(value()); break;
       case '--json': a.json = true; break;
-      case '--native': a.native = value(); break;
+      case '--native-bench': a.nativeBench = value(); break;
       case '--one': a.one = value(); break;
       default: throw new Error(`unknown option '${argv[i]}'`);
     }
@@ -124,12 +127,12 @@ async function runOne(name, cells, smooth, box) {
   };
 }
 
-function runChild(name, cells, smooth, box) {
-  const script = fileURLToPath(import.meta.url);
-  const args = [script, '--one', name, '--cells', String(cells), '--box', box.join(',')];
+// One run in a fresh process of `command` (node with this script, or the native benchmark).
+function runChild(command, script, name, cells, smooth, box) {
+  const args = [...script, '--one', name, '--cells', String(cells), '--box', box.join(',')];
   if (smooth !== undefined) args.push('--smooth', String(smooth));
-  const r = spawnSync(process.execPath, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
-  if (r.status !== 0) throw new Error(`${name} at ${cells} cells failed:\n${r.stderr}`);
+  const r = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
+  if (r.status !== 0) throw new Error(`${name} at ${cells} cells failed (${command}):\n${r.stderr}`);
   return JSON.parse(r.stdout);
 }
 
@@ -137,7 +140,7 @@ const pad = (text, width, left = false) => (left ? String(text).padEnd(width) : 
 const fixed = (x, digits) => x.toFixed(digits);
 
 // The native benchmark's table, column for column.
-function printTable(runs) {
+function printTable(runs, footer) {
   const head = [pad('case', 14, true), pad('keep', 7, true), pad('cells', 5), pad('smooth', 6), pad('grid hex', 9), pad('hexes', 9),
     ...STAGES.map((s) => pad(s, 8)), pad('total s', 8), pad('cpu s', 8), pad('Mhex/s', 8), pad('peak MB', 8), pad('B/hex', 7)];
   console.log(head.join(' '));
@@ -147,24 +150,21 @@ function printTable(runs) {
       pad(fixed(r.hexes_per_second / 1e6, 3), 8), pad(fixed(r.peak_bytes / 1e6, 1), 8), pad(fixed(r.bytes_per_hex, 0), 7)];
     console.log(row.join(' ') + (r.valid ? '' : '  INVALID'));
   }
-  console.log('(wasm under Node; hex = grid cell; peak = the wasm heap; one process per row)');
+  console.log(footer);
 }
 
-// wasm/native time per row and their geometric means; both benchmarks ran back to back.
+// wasm/native time per row (native[i] ran just before runs[i]) and their geometric means.
 function printRatios(runs, native) {
-  const key = (r) => `${r.case}/${r.cells}/${r.smooth}`;
-  const byKey = new Map(native.map((r) => [key(r), r]));
   const logs = { wall: [], cpu: [] };
-  for (const r of runs) {
-    const n = byKey.get(key(r));
-    if (!n) continue;
+  runs.forEach((r, i) => {
+    const n = native[i];
     const wall = r.total_seconds / n.total_seconds;
     const cpu = r.cpu_seconds / n.cpu_seconds;
     logs.wall.push(Math.log(wall));
     logs.cpu.push(Math.log(cpu));
     console.log(`wasm/native ${pad(r.case, 14, true)} ${pad(r.cells, 4)} cells smooth ${pad(r.smooth, 2)}: ` +
       `total ${fixed(wall, 2)}x, cpu ${fixed(cpu, 2)}x`);
-  }
+  });
   const mean = (xs) => Math.exp(xs.reduce((s, x) => s + x, 0) / xs.length);
   if (logs.wall.length > 0) {
     console.log(`wasm/native geometric mean over ${logs.wall.length} runs: total ${fixed(mean(logs.wall), 2)}x, ` +
@@ -177,13 +177,29 @@ if (args.one) {
   console.log(JSON.stringify(await runOne(args.one, args.cells[0], args.smooth, args.box)));
 } else {
   const runs = [];
+  const native = [];
+  const self = fileURLToPath(import.meta.url);
   const smooths = args.smooth === 0 ? [0] : [args.smooth, 0];
   for (const name of args.cases) {
     for (const cells of args.cells) {
-      for (const smooth of smooths) runs.push(runChild(name, cells, smooth, args.box));
+      for (const smooth of smooths) {
+        if (args.nativeBench) native.push(runChild(args.nativeBench, [], name, cells, smooth, args.box));
+        runs.push(runChild(process.execPath, [self], name, cells, smooth, args.box));
+      }
     }
   }
-  if (args.json) console.log(JSON.stringify(runs, null, 2));
-  else printTable(runs);
-  if (args.native) printRatios(runs, JSON.parse(readFileSync(args.native, 'utf8')));
+  if (args.json) {
+    console.log(JSON.stringify(args.nativeBench ? { native, wasm: runs } : runs, null, 2));
+  } else {
+    if (args.nativeBench) {
+      console.log('== native');
+      printTable(native, '(native, 1 thread; hex = grid cell; peak = VmHWM; one process per row)');
+      console.log(`\n== wasm under Node ${process.version}`);
+    }
+    printTable(runs, '(wasm under Node; hex = grid cell; peak = the wasm heap; one process per row)');
+  }
+  if (args.nativeBench) {
+    console.log('\n(each wasm row ran right after its native twin)');
+    printRatios(runs, native);
+  }
 }
