@@ -4,6 +4,7 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 #include <new>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_sink.h"
 #include "core/cut.h"
 #include "core/cut_report.h"
 #include "core/cutter_io.h"
@@ -252,9 +254,36 @@ val boundary_quads_js(val mesh_js, bool per_region) {
   });
 }
 
+// Hands the bytes written to it on to a JS function in JS-owned chunks of kChunkBytes (the
+// last one shorter), so that the file is never whole in the wasm heap, which never shrinks.
+class JsChunkSink : public ByteSink {
+ public:
+  explicit JsChunkSink(val& receive) : receive_(receive) { buffer_.reserve(kChunkBytes); }
+  void write(const char* data, size_t size) override {
+    while (size > 0) {
+      const size_t n = std::min(size, kChunkBytes - buffer_.size());
+      buffer_.append(data, n);
+      data += n;
+      size -= n;
+      if (buffer_.size() == kChunkBytes) flush();
+    }
+  }
+  using ByteSink::write;
+  void flush() {
+    if (buffer_.empty()) return;
+    receive_(to_js_array(reinterpret_cast<const uint8_t*>(buffer_.data()), buffer_.size()));
+    buffer_.clear();
+  }
+
+ private:
+  static constexpr size_t kChunkBytes = size_t{4} << 20;
+  val& receive_;
+  std::string buffer_;
+};
+
 // format "vtk" (legacy binary) or "vtu" (XML, raw appended data); fields: [{name, values,
-// integer}], one value per hex each.
-val to_vtk(val mesh_js, std::string format, val fields_js) {
+// integer}], one value per hex each. The file's bytes go to receive(Uint8Array) in order.
+val to_vtk(val mesh_js, std::string format, val fields_js, val receive) {
   return guarded([&] {
     if (format != "vtk" && format != "vtu") {
       return error_value("format '" + format + "': expected \"vtk\" or \"vtu\"");
@@ -269,11 +298,11 @@ val to_vtk(val mesh_js, std::string format, val fields_js) {
                         f["integer"].as<bool>()});
     }
     if (Status s = validate_vtk_input(mesh, fields); !s) return error_value(s.message());
-    const std::string bytes = write_vtk(
-        mesh, fields, format == "vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended);
-    val result = val::object();
-    result.set("bytes", to_js_array(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
-    return result;
+    JsChunkSink sink(receive);
+    write_vtk(sink, mesh, fields,
+              format == "vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended);
+    sink.flush();
+    return val::object();
   });
 }
 

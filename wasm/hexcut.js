@@ -99,6 +99,12 @@ export default async function createHexcut(options = {}) {
   const table = wasm.metricTable();
   for (const m of table) metrics.push({ ...m, field: fieldName(m.key) });
 
+  function toVTKChunks(mesh, format = 'vtu', { fields } = {}) {
+    const chunks = [];
+    unwrap(wasm.toVTK(meshArg(mesh), format, cellFields(fields), (chunk) => chunks.push(chunk)));
+    return chunks;
+  }
+
   return {
     version: wasm.version,
 
@@ -170,9 +176,21 @@ export default async function createHexcut(options = {}) {
       return { quads, hexOfQuad };
     },
 
-    // The bytes of a legacy binary .vtk or an XML .vtu file; `fields` are extra cell arrays.
-    toVTK(mesh, format = 'vtu', { fields } = {}) {
-      return unwrap(wasm.toVTK(meshArg(mesh), format, cellFields(fields))).bytes;
+    // A legacy binary .vtk or an XML .vtu file as consecutive chunks of 4 MiB (Uint8Array[]),
+    // for a Blob: never the whole file in one buffer, nor in the module's heap. `fields` are
+    // extra cell arrays.
+    toVTKChunks,
+
+    // The same file's bytes in one Uint8Array.
+    toVTK(mesh, format = 'vtu', options = {}) {
+      const chunks = toVTKChunks(mesh, format, options);
+      const bytes = new Uint8Array(chunks.reduce((sum, c) => sum + c.length, 0));
+      let offset = 0;
+      for (const c of chunks) {
+        bytes.set(c, offset);
+        offset += c.length;
+      }
+      return bytes;
     },
   };
 }

@@ -9,8 +9,9 @@
 // --json prints the runs as an array, or {native, wasm} with --native-bench.
 // HEXCUT_WASM_DIR: the module to run (default build-wasm/wasm).
 //
-// Stages as natively: the core's timings (wall clock), export = toVTK('vtu') with the quality
-// fields, as the page exports. CPU seconds are split at the progress reports (process.cpuUsage).
+// Stages as natively: the core's timings (wall clock), export = toVTKChunks('vtu') with the
+// quality fields, as the page exports. CPU seconds are split at the progress reports
+// (process.cpuUsage).
 // Memory: the wasm heap's size after the run (it only grows, so it is the heap's peak).
 import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -93,7 +94,7 @@ async function runOne(name, cells, smooth, box) {
   enter('export');
   const exportStart = performance.now();
   const fields = Object.fromEntries(hexcut.metrics.map((m) => [m.key, mesh.quality[m.field]]));
-  const vtu = hexcut.toVTK(mesh, 'vtu', { fields });
+  const vtuBytes = hexcut.toVTKChunks(mesh, 'vtu', { fields }).reduce((sum, c) => sum + c.length, 0);
   const exportSeconds = (performance.now() - exportStart) / 1000;
   enter(null);
   delete cpu.done;
@@ -114,7 +115,7 @@ async function runOne(name, cells, smooth, box) {
     hexes: report.counts.hexes,
     nodes: report.counts.nodes,
     valid: report.valid,
-    vtu_bytes: vtu.length,
+    vtu_bytes: vtuBytes,
     stages,
     total_seconds: total,
     cpu_stages: cpu,

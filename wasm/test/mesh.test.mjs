@@ -1,4 +1,4 @@
-// The mesh functions of the JS API: grid, quality, check, boundaryQuads, toVTK, and how errors
+// The mesh functions of the JS API: grid, quality, check, boundaryQuads, toVTK(Chunks), and how errors
 // and memory exhaustion come back.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -118,4 +118,23 @@ test('toVTK: legacy and XML bytes; bad input is a HexcutError', () => {
   assert.throws(() => hexcut.toVTK(g, 'obj'), { name: 'HexcutError', message: /format 'obj'/ });
   assert.throws(() => hexcut.toVTK({ positions: g.positions, hexVerts: Int32Array.from([0, 1, 2, 3, 4, 5, 6, 99]) }, 'vtk'),
     { name: 'HexcutError', message: 'mesh: hex 0 refers to node 99 of 27' });
+});
+
+test('toVTKChunks: the file of toVTK in chunks of 4 MiB, the last one shorter', () => {
+  const g = hexcut.grid({ box: UNIT, cells: 48 });
+  const fields = { scaled_jacobian: hexcut.quality(g).perHex.scaledJacobian };
+  for (const format of ['vtk', 'vtu']) {
+    const chunks = hexcut.toVTKChunks(g, format, { fields });
+    const whole = hexcut.toVTK(g, format, { fields });
+    assert.ok(chunks.length >= 2, `${format}: ${chunks.length} chunk(s) of ${whole.length} bytes`);
+    chunks.slice(0, -1).forEach((c) => assert.equal(c.length, 4 << 20));
+    assert.ok(chunks.at(-1).length > 0 && chunks.at(-1).length <= 4 << 20);
+    assert.equal(chunks.reduce((sum, c) => sum + c.length, 0), whole.length);
+    let offset = 0;
+    for (const c of chunks) {
+      assert.deepEqual(c, whole.subarray(offset, offset + c.length));
+      offset += c.length;
+    }
+  }
+  assert.throws(() => hexcut.toVTKChunks(g, 'obj'), { name: 'HexcutError', message: /format 'obj'/ });
 });

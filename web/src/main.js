@@ -255,8 +255,9 @@ function onHistogramSelect(selection) {
 
 // ---- export ----------------------------------------------------------------------------
 
-function download(bytes, filename, type) {
-  const url = URL.createObjectURL(new Blob([bytes], { type }));
+// parts: the Blob's parts (strings or byte arrays), in order.
+function download(parts, filename, type) {
+  const url = URL.createObjectURL(new Blob(parts, { type }));
   const a = Object.assign(document.createElement('a'), { href: url, download: filename });
   document.body.append(a);
   a.click();
@@ -274,8 +275,8 @@ async function exportMesh(format) {
   // The quality of every hex goes along as cell arrays, for colouring in ParaView.
   const fields = Object.fromEntries(state.metrics.map((m) => [m.key, quality[m.field]]));
   try {
-    const bytes = await worker.request('exportMesh', { mesh: { positions, hexVerts, hexRegion }, format, fields });
-    download(bytes, `${baseName()}.${format}`, format === 'vtu' ? 'application/xml' : 'text/plain');
+    const chunks = await worker.request('exportMesh', { mesh: { positions, hexVerts, hexRegion }, format, fields });
+    download(chunks, `${baseName()}.${format}`, format === 'vtu' ? 'application/xml' : 'text/plain');
   } catch (e) {
     if (!(e instanceof CancelledError)) showError(`Export failed: ${e.message}`);
   }
@@ -323,8 +324,8 @@ function setupControls() {
 
   $('export-vtk').onclick = () => exportMesh('vtk');
   $('export-vtu').onclick = () => exportMesh('vtu');
-  $('export-json').onclick = () => download(reportJSON(state.result.mesh, state.inputs), `${baseName()}-report.json`, 'application/json');
-  $('export-csv').onclick = () => download(reportCSV(state.result.mesh.stats, state.metrics), `${baseName()}-quality.csv`, 'text/csv');
+  $('export-json').onclick = () => download([reportJSON(state.result.mesh, state.inputs)], `${baseName()}-report.json`, 'application/json');
+  $('export-csv').onclick = () => download([reportCSV(state.result.mesh.stats, state.metrics)], `${baseName()}-quality.csv`, 'text/csv');
 
   document.addEventListener('keydown', (e) => e.key === 'Escape' && state.result && histogram.select(null));
 

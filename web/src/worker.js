@@ -27,11 +27,12 @@ const handlers = {
     return reply({ mesh, neighbours }, arrays.map((a) => a.buffer));
   },
 
-  // A VTK legacy (.vtk) or XML (.vtu) file of the mesh, written by the core; fields are
-  // per-hex cell arrays {name: Float64Array} written beside it.
+  // A VTK legacy (.vtk) or XML (.vtu) file of the mesh, written by the core, as the chunks
+  // of a Blob (a large mesh's file need not fit in one buffer); fields are per-hex cell
+  // arrays {name: Float64Array} written beside it.
   exportMesh(hexcut, { mesh, format, fields }) {
-    const bytes = hexcut.toVTK(mesh, format, { fields });
-    return reply(bytes, [bytes.buffer]);
+    const chunks = hexcut.toVTKChunks(mesh, format, { fields });
+    return reply(chunks, chunks.map((c) => c.buffer));
   },
 
   // The core's outward boundary quads of a mesh (the browser tests compare the view's own
