@@ -254,10 +254,13 @@ val boundary_quads_js(val mesh_js, bool per_region) {
   });
 }
 
-// Hands the bytes written to it on to a JS function in JS-owned chunks of kChunkBytes (the
-// last one shorter), so that the file is never whole in the wasm heap, which never shrinks.
+// Hands the bytes written to it on to a JS function in chunks of kChunkBytes (the last one
+// shorter), so that the file is never whole in the wasm heap, which never shrinks. The
+// function gets a view into the heap, copies it and returns true, or false to stop the
+// writing (a JS exception must not unwind through C++, which would leak the heap's copies).
 class JsChunkSink : public ByteSink {
  public:
+  struct Stopped {};
   explicit JsChunkSink(val& receive) : receive_(receive) { buffer_.reserve(kChunkBytes); }
   void write(const char* data, size_t size) override {
     while (size > 0) {
@@ -271,7 +274,9 @@ class JsChunkSink : public ByteSink {
   using ByteSink::write;
   void flush() {
     if (buffer_.empty()) return;
-    receive_(to_js_array(reinterpret_cast<const uint8_t*>(buffer_.data()), buffer_.size()));
+    const val view(emscripten::typed_memory_view(buffer_.size(),
+                                                 reinterpret_cast<const uint8_t*>(buffer_.data())));
+    if (!receive_(view).as<bool>()) throw Stopped();
     buffer_.clear();
   }
 
@@ -282,7 +287,8 @@ class JsChunkSink : public ByteSink {
 };
 
 // format "vtk" (legacy binary) or "vtu" (XML, raw appended data); fields: [{name, values,
-// integer}], one value per hex each. The file's bytes go to receive(Uint8Array) in order.
+// integer}], one value per hex each. The file's bytes go to receive(view) in order (see
+// JsChunkSink).
 val to_vtk(val mesh_js, std::string format, val fields_js, val receive) {
   return guarded([&] {
     if (format != "vtk" && format != "vtu") {
@@ -299,9 +305,13 @@ val to_vtk(val mesh_js, std::string format, val fields_js, val receive) {
     }
     if (Status s = validate_vtk_input(mesh, fields); !s) return error_value(s.message());
     JsChunkSink sink(receive);
-    write_vtk(sink, mesh, fields,
-              format == "vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended);
-    sink.flush();
+    try {
+      write_vtk(sink, mesh, fields,
+                format == "vtk" ? VtkFormat::kLegacyBinary : VtkFormat::kXmlAppended);
+      sink.flush();
+    } catch (const JsChunkSink::Stopped&) {
+      return error_value("export: stopped by the receiver of its chunks");
+    }
     return val::object();
   });
 }

@@ -99,10 +99,26 @@ export default async function createHexcut(options = {}) {
   const table = wasm.metricTable();
   for (const m of table) metrics.push({ ...m, field: fieldName(m.key) });
 
-  function toVTKChunks(mesh, format = 'vtu', { fields } = {}) {
+  function toVTKChunks(mesh, format = 'vtu', { fields, onChunk } = {}) {
     const chunks = [];
-    unwrap(wasm.toVTK(meshArg(mesh), format, cellFields(fields), (chunk) => chunks.push(chunk)));
-    return chunks;
+    let thrown;
+    // Copied out of the module's memory at once; an exception stops the core's writing and is
+    // rethrown once the core has cleaned up.
+    const receive = (view) => {
+      try {
+        const chunk = view.slice();
+        if (onChunk) onChunk(chunk);
+        else chunks.push(chunk);
+        return true;
+      } catch (e) {
+        thrown = e;
+        return false;
+      }
+    };
+    const r = wasm.toVTK(meshArg(mesh), format, cellFields(fields), receive);
+    if (thrown !== undefined) throw thrown;
+    unwrap(r);
+    return onChunk ? undefined : chunks;
   }
 
   return {
@@ -178,7 +194,8 @@ export default async function createHexcut(options = {}) {
 
     // A legacy binary .vtk or an XML .vtu file as consecutive chunks of 4 MiB (Uint8Array[]),
     // for a Blob: never the whole file in one buffer, nor in the module's heap. `fields` are
-    // extra cell arrays.
+    // extra cell arrays. With onChunk(chunk), each chunk goes to it as it is made (to a
+    // stream, say) and nothing is returned; what it throws stops the export and is rethrown.
     toVTKChunks,
 
     // The same file's bytes in one Uint8Array.

@@ -138,3 +138,22 @@ test('toVTKChunks: the file of toVTK in chunks of 4 MiB, the last one shorter', 
   }
   assert.throws(() => hexcut.toVTKChunks(g, 'obj'), { name: 'HexcutError', message: /format 'obj'/ });
 });
+
+test('toVTKChunks with onChunk: the chunks as they are made; its exception stops the export', () => {
+  const g = hexcut.grid({ box: UNIT, cells: 48 });
+  const whole = hexcut.toVTK(g, 'vtu');
+  const seen = [];
+  assert.equal(hexcut.toVTKChunks(g, 'vtu', { onChunk: (c) => seen.push(c) }), undefined);
+  assert.ok(seen.length >= 2);
+  assert.deepEqual(Buffer.concat(seen), Buffer.from(whole));
+  let calls = 0;
+  const full = new Error('disk full');
+  assert.throws(() => hexcut.toVTKChunks(g, 'vtu', {
+    onChunk: () => {
+      if (++calls === 2) throw full;
+    },
+  }), (e) => e === full);
+  assert.equal(calls, 2);
+  // The module cleaned up and goes on.
+  assert.deepEqual(hexcut.toVTK(g, 'vtu'), whole);
+});
