@@ -76,6 +76,28 @@ function bytesArg(bytes, name) {
   throw new HexcutError(`${name}: expected the file's bytes as a Uint8Array or ArrayBuffer`);
 }
 
+// The core must not unwind through a JS exception (its C++ frames would not free their
+// memory): a callback handed to it answers false (stop) when `fn` throws, and rethrow() throws
+// that exception once the core has returned.
+function stopOnThrow(fn) {
+  let caught = false;
+  let thrown;
+  return {
+    call: (...args) => {
+      try {
+        return fn(...args);
+      } catch (e) {
+        caught = true;
+        thrown = e;
+        return false;
+      }
+    },
+    rethrow() {
+      if (caught) throw thrown;
+    },
+  };
+}
+
 function meshArg(mesh) {
   if (mesh?.positions === undefined || mesh?.hexVerts === undefined) {
     throw new HexcutError('mesh: expected {positions, hexVerts, hexRegion}');
@@ -101,22 +123,15 @@ export default async function createHexcut(options = {}) {
 
   function toVTKChunks(mesh, format = 'vtu', { fields, onChunk } = {}) {
     const chunks = [];
-    let thrown;
-    // Copied out of the module's memory at once; an exception stops the core's writing and is
-    // rethrown once the core has cleaned up.
-    const receive = (view) => {
-      try {
-        const chunk = view.slice();
-        if (onChunk) onChunk(chunk);
-        else chunks.push(chunk);
-        return true;
-      } catch (e) {
-        thrown = e;
-        return false;
-      }
-    };
-    const r = wasm.toVTK(meshArg(mesh), format, cellFields(fields), receive);
-    if (thrown !== undefined) throw thrown;
+    // Each view into the module's memory is copied at once.
+    const receive = stopOnThrow((view) => {
+      const chunk = view.slice();
+      if (onChunk) onChunk(chunk);
+      else chunks.push(chunk);
+      return true;
+    });
+    const r = wasm.toVTK(meshArg(mesh), format, cellFields(fields), receive.call);
+    receive.rethrow();
     unwrap(r);
     return onChunk ? undefined : chunks;
   }
@@ -144,19 +159,10 @@ export default async function createHexcut(options = {}) {
     cut(params, onProgress) {
       const { cutters, ...options } = params ?? {};
       if (!Array.isArray(cutters)) throw new HexcutError('cutters: expected [{name, bytes}, ...]');
-      let thrown;
-      // The core must not unwind through a JS exception: keep it here and rethrow it after.
-      const progress = onProgress ? (stage, fraction) => {
-        try {
-          return onProgress(stage, fraction) !== false;
-        } catch (e) {
-          thrown = e;
-          return false;
-        }
-      } : undefined;
+      const progress = onProgress ? stopOnThrow((stage, fraction) => onProgress(stage, fraction) !== false) : undefined;
       const files = cutters.map(({ name, bytes }) => ({ name: String(name), bytes: bytesArg(bytes, name) }));
-      const r = wasm.cut(files, cutOptions(options), progress);
-      if (thrown !== undefined) throw thrown;
+      const r = wasm.cut(files, cutOptions(options), progress?.call);
+      progress?.rethrow();
       unwrap(r);
       const report = JSON.parse(r.report);
       return {
