@@ -37,6 +37,29 @@ bool cell_acceptable(const HexCorners& corners, double min_gap) {
 constexpr int8_t kUpperFace[3] = {3, 4, 1};
 constexpr int8_t kLowerFace[3] = {5, 2, 0};
 
+// Keeps the hexes h for which keep(h) holds, in order, in place: no second copy of the arrays
+// (at 160^3 cells the grid's hex_verts alone take 130 MB). keep(h) is called in order and may
+// read hex h, which is not yet overwritten.
+template <class KeepHex>
+void keep_hexes_where(HexMesh& mesh, KeepHex&& keep) {
+  size_t kept = 0;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    if (!keep(h)) continue;
+    std::copy_n(mesh.hex_verts.begin() + 8 * static_cast<size_t>(h), 8,
+                mesh.hex_verts.begin() + 8 * kept);
+    mesh.hex_region[kept++] = mesh.hex_region[h];
+  }
+  mesh.hex_verts.resize(8 * kept);
+  mesh.hex_region.resize(kept);
+}
+
+// Gives back the capacity of an array that is more than a quarter unused (the grid's arrays
+// once most cells are removed), which the mesh would otherwise hold to the end.
+template <class T>
+void release_spare(std::vector<T>& v) {
+  if (v.capacity() - v.size() > v.size() / 4) v.shrink_to_fit();
+}
+
 // Drops the nodes no hex uses (with their constraints), renumbering the rest in order.
 void remove_unused_nodes(FittedMesh& out) {
   HexMesh& mesh = out.mesh;
@@ -53,6 +76,10 @@ void remove_unused_nodes(FittedMesh& out) {
   mesh.positions.resize(3 * static_cast<size_t>(next));
   out.constraints.resize(next);
   for (int32_t& node : mesh.hex_verts) node = new_id[node];
+  release_spare(mesh.positions);
+  release_spare(mesh.hex_verts);
+  release_spare(mesh.hex_region);
+  release_spare(out.constraints);
 }
 
 class Fitter {
@@ -81,22 +108,16 @@ class Fitter {
     snap_nodes(out);
     std::sort(beyond_crease_.begin(), beyond_crease_.end());
     spread_curve_nodes(out);
-    const int32_t num_cells = static_cast<int32_t>(grid_.num_cells());
-    std::vector<int32_t> kept_hexes;  // grid cell ids that stay
-    for (int32_t c = 0; c < num_cells; ++c)
-      if (code_is_kept(code_[c], options_.keep)) kept_hexes.push_back(c);
     retreat_from_bad_cells(out.mesh, out.constraints);
-    out.removed_hexes = num_cells - static_cast<int64_t>(kept_hexes.size());
+    // The grid mesh's hexes are the cells in order: each gets its code, and the kept stay.
     HexMesh& mesh = out.mesh;
-    HexMesh grid_mesh;
-    std::swap(grid_mesh.hex_verts, mesh.hex_verts);
-    mesh.hex_region.clear();
-    for (int32_t c : kept_hexes) {
-      mesh.hex_verts.insert(mesh.hex_verts.end(), grid_mesh.hex(c), grid_mesh.hex(c) + 8);
-      mesh.hex_region.push_back(code_[c]);
-    }
+    std::copy(code_.begin(), code_.end(), mesh.hex_region.begin());
+    keep_hexes_where(mesh, [&](int32_t h) {
+      return code_is_kept(static_cast<uint8_t>(mesh.hex_region[h]), options_.keep);
+    });
+    out.removed_hexes = static_cast<int64_t>(grid_.num_cells()) - mesh.num_hexes();
     moves_done();
-    if (options_.buffer) insert_buffer_layers(out, kept_hexes);
+    if (options_.buffer) insert_buffer_layers(out);
     remove_unused_nodes(out);
     return out;
   }
@@ -269,24 +290,34 @@ class Fitter {
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::sort(pulls.begin(), pulls.end());
     pulls.erase(std::unique(pulls.begin(), pulls.end()), pulls.end());
-    std::vector<Vec3> sum(out.mesh.num_nodes());
-    std::vector<int32_t> count(out.mesh.num_nodes());
+    // The nodes that move, ascending, and their sums and counts: few of the grid's nodes.
+    std::vector<int32_t> moving;
+    for (const auto& [a, b] : edges) moving.insert(moving.end(), {a, b});
+    for (const auto& pull : pulls) moving.push_back(pull.first);
+    std::sort(moving.begin(), moving.end());
+    moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+    auto index = [&](int32_t n) {
+      return std::lower_bound(moving.begin(), moving.end(), n) - moving.begin();
+    };
+    std::vector<Vec3> sum(moving.size());
+    std::vector<int32_t> count(moving.size());
     for (int sweep = 0; sweep < 10; ++sweep) {
       std::fill(count.begin(), count.end(), 0);
+      auto add = [&](int32_t n, int32_t neighbour) {
+        const auto i = index(n);
+        if (count[i]++ == 0) sum[i] = Vec3::Zero();
+        sum[i] += out.mesh.node(neighbour);
+      };
       for (const auto& [a, b] : edges) {
-        if (count[a]++ == 0) sum[a] = Vec3::Zero();
-        if (count[b]++ == 0) sum[b] = Vec3::Zero();
-        sum[a] += out.mesh.node(b);
-        sum[b] += out.mesh.node(a);
+        add(a, b);
+        add(b, a);
       }
-      for (const auto& [a, b] : pulls) {
-        if (count[a]++ == 0) sum[a] = Vec3::Zero();
-        sum[a] += out.mesh.node(b);
-      }
-      for (int32_t n = 0; n < out.mesh.num_nodes(); ++n) {
-        const NodeConstraint& c = out.constraints[n];
-        if (count[n] < 2 || c.is_fixed()) continue;
-        out.mesh.set_node(n, project_to_constraint(sum[n] / count[n], c, surfaces_, grid_.box));
+      for (const auto& [a, b] : pulls) add(a, b);
+      for (size_t i = 0; i < moving.size(); ++i) {
+        const NodeConstraint& c = out.constraints[moving[i]];
+        if (count[i] < 2 || c.is_fixed()) continue;
+        out.mesh.set_node(moving[i],
+                          project_to_constraint(sum[i] / count[i], c, surfaces_, grid_.box));
       }
     }
   }
@@ -299,15 +330,16 @@ class Fitter {
   void retreat_from_bad_cells(HexMesh& mesh, const std::vector<NodeConstraint>& constraints) const {
     const double min_gap = kMinCornerGap * grid_.spacing().minCoeff();
     std::vector<int32_t> moved;
-    std::vector<Vec3> target(mesh.num_nodes());
+    std::vector<Vec3> target;  // per moved node: where it was moved to
     for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
-      target[n] = mesh.node(n);
       const Vec3 start = node_position(n);
-      if (target[n] == start) continue;
+      if (mesh.node(n) == start) continue;
       moved.push_back(n);
+      target.push_back(mesh.node(n));
       mesh.set_node(n, start);
     }
-    for (int32_t n : moved) {
+    for (size_t m = 0; m < moved.size(); ++m) {
+      const int32_t n = moved[m];
       const Vec3 start = node_position(n);
       std::vector<int32_t> cells;
       const auto [i, j, k] = grid_.node_ijk(n);
@@ -320,7 +352,7 @@ class Fitter {
         for (int32_t c : cells) was_inverted.push_back(hex_validity(mesh.corners(c)).inverted);
       double way = 1;
       for (int halving = 0; halving <= kRetreatHalvings; ++halving, way /= 2) {
-        mesh.set_node(n, start + way * (target[n] - start));
+        mesh.set_node(n, start + way * (target[m] - start));
         bool acceptable = true;
         for (size_t i = 0; i < cells.size(); ++i) {
           const HexCorners corners = mesh.corners(cells[i]);
@@ -336,18 +368,28 @@ class Fitter {
   // For each kept region: a copy of every node on the region's interface faces, used by the
   // region's hexes; the original nodes stay on the surface, and each interface face gets a new
   // hex between its original nodes and their copies.
-  void insert_buffer_layers(FittedMesh& out, const std::vector<int32_t>& kept_cells) {
+  void insert_buffer_layers(FittedMesh& out) {
     HexMesh& mesh = out.mesh;
     const Vec3 spacing = grid_.spacing();
     const double thickness = options_.buffer_thickness * spacing.minCoeff();
+    const int32_t num_region_hexes = mesh.num_hexes();  // the kept cells
+    std::array<bool, 256> kept_code{};
+    for (int32_t region : mesh.hex_region) kept_code[region] = true;
+    // Room for the buffer hexes, one per side of an interface face in a kept cell, and for
+    // at most four copies of nodes each: the arrays grow once, not by doubling.
+    size_t buffer_hexes = 0;
+    for (const InterfaceFace& face : faces_)
+      buffer_hexes += kept_code[code_[face.cell[0]]] + kept_code[code_[face.cell[1]]];
+    const size_t max_nodes = mesh.num_nodes() + 4 * buffer_hexes;
+    mesh.positions.reserve(3 * max_nodes);
+    out.constraints.reserve(max_nodes);
+    mesh.hex_verts.reserve(mesh.hex_verts.size() + 8 * buffer_hexes);
+    mesh.hex_region.reserve(mesh.hex_region.size() + buffer_hexes);
     std::vector<int32_t> copy_of(mesh.num_nodes(), -1);
     std::vector<int32_t> touched;
     std::vector<Vec3> inward;  // per copy: area-weighted normal into the region
-    std::vector<uint8_t> regions;
-    for (int32_t c : kept_cells) regions.push_back(code_[c]);
-    std::sort(regions.begin(), regions.end());
-    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
-    for (uint8_t region : regions) {
+    for (int region = 0; region < 256; ++region) {
+      if (!kept_code[region]) continue;
       const int32_t first_copy = mesh.num_nodes();
       inward.clear();
       for (const InterfaceFace& face : faces_)
@@ -378,7 +420,6 @@ class Fitter {
           ++out.buffer_hexes;
         }
       // The region's own hexes now use the copies.
-      const int32_t num_region_hexes = static_cast<int32_t>(kept_cells.size());
       for (int32_t h = 0; h < num_region_hexes; ++h) {
         if (mesh.hex_region[h] != region) continue;
         for (int k = 0; k < 8; ++k) {
@@ -425,21 +466,16 @@ void remove_unkept_hexes(FittedMesh& fitted, Keep keep) {
   HexMesh& mesh = fitted.mesh;
   // The buffer hexes follow the cells (see insert_buffer_layers); filtering keeps that order.
   const int32_t first_buffer_hex = mesh.num_hexes() - static_cast<int32_t>(fitted.buffer_hexes);
-  std::vector<int32_t> verts;
-  std::vector<int32_t> regions;
   fitted.buffer_hexes = 0;
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+  keep_hexes_where(mesh, [&](int32_t h) {
     const bool buffer = h >= first_buffer_hex;
     if (!code_is_kept(static_cast<uint8_t>(mesh.hex_region[h]), keep)) {
       fitted.removed_hexes += !buffer;
-      continue;
+      return false;
     }
     fitted.buffer_hexes += buffer;
-    verts.insert(verts.end(), mesh.hex(h), mesh.hex(h) + 8);
-    regions.push_back(mesh.hex_region[h]);
-  }
-  mesh.hex_verts = std::move(verts);
-  mesh.hex_region = std::move(regions);
+    return true;
+  });
   remove_unused_nodes(fitted);
 }
 
