@@ -53,11 +53,12 @@ void keep_hexes_where(HexMesh& mesh, KeepHex&& keep) {
   mesh.hex_region.resize(kept);
 }
 
-// Gives back the capacity of an array that is more than a quarter unused (the grid's arrays
-// once most cells are removed), which the mesh would otherwise hold to the end.
+// Gives back the capacity of an array that is more than half unused (the grid's arrays once
+// most cells are removed), which the mesh would otherwise hold to the end. (Not for less: the
+// copy costs more time, in page faults, than the spare memory is worth.)
 template <class T>
 void release_spare(std::vector<T>& v) {
-  if (v.capacity() - v.size() > v.size() / 4) v.shrink_to_fit();
+  if (v.capacity() > 2 * v.size()) v.shrink_to_fit();
 }
 
 // Drops the nodes no hex uses (with their constraints), renumbering the rest in order.
