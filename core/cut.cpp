@@ -213,6 +213,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
 
   if (!report("check", 0)) return Status::error("cancelled");
   result.mesh = std::move(kept.fitted.mesh);
+  // Done with, the nodes' constraints give their memory back to the check (16 bytes a node).
+  kept.fitted.constraints = std::vector<NodeConstraint>();
   CheckedQuality checked = check_with_quality(result.mesh, options.threads);
   result.check = std::move(checked.check);
   result.quality = checked.quality.report;

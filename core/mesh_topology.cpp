@@ -71,12 +71,14 @@ BoundaryQuads boundary_quads(const HexMesh& mesh, FaceScope scope) {
   return out;
 }
 
-NodeHexes build_node_hexes(const HexMesh& mesh) {
+NodeHexes build_node_hexes(const HexMesh& mesh, const std::vector<uint8_t>* of_nodes) {
   // Item = 8 * hex + corner; a corner repeating an earlier corner's node is left out.
   auto node_of = [&](int64_t item) {
     const int32_t* v = mesh.hex(static_cast<int32_t>(item / 8));
     const int c = static_cast<int>(item % 8);
-    if (!in_range(mesh, v[c]) || std::find(v, v + c, v[c]) != v + c) return int32_t{-1};
+    if (!in_range(mesh, v[c]) || (of_nodes && !(*of_nodes)[v[c]]) ||
+        std::find(v, v + c, v[c]) != v + c)
+      return int32_t{-1};
     return v[c];
   };
   NodeHexes out;

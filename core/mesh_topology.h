@@ -64,7 +64,9 @@ struct NodeHexes {
   const int32_t* end(int32_t node) const { return hexes.data() + offsets[node + 1]; }
 };
 
-NodeHexes build_node_hexes(const HexMesh& mesh);
+// With `of_nodes` (a flag per node), only the flagged nodes' hexes are listed: the others have
+// none.
+NodeHexes build_node_hexes(const HexMesh& mesh, const std::vector<uint8_t>* of_nodes = nullptr);
 
 // Every hex edge once: 2 node ids per edge (smaller first), ordered by (first, second).
 std::vector<int32_t> unique_edges(const HexMesh& mesh);

@@ -14,13 +14,19 @@ Smoother::Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       projection_(projection),
       surfaces_(projection.patches()),
       box_(box),
-      node_hexes_(build_node_hexes(mesh)),
       nodes_(band(band_layers)),
       movable_(mesh.num_nodes(), 0),
       slot_(mesh.num_hexes(), -1),
       last_step_(mesh.num_nodes(), 0),
       patch_index_(mesh.num_nodes(), -1) {
   for (int32_t node : nodes_) movable_[node] = 1;
+  // The hexes of the nodes that move, and of the surface nodes, which reproject() may be asked
+  // to put back (a node with a surface among more constraints than dimensions is not in the
+  // band): at 1M hexes a table for every node would hold 26 MB, three quarters never read.
+  std::vector<uint8_t> listed = movable_;
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n)
+    if (constraints_[n].on_surface()) listed[n] = 1;
+  node_hexes_ = build_node_hexes(mesh, &listed);
   // Only the hexes around the band nodes are ever evaluated.
   for (int32_t node : nodes_)
     for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h) {
@@ -191,24 +197,18 @@ void Smoother::find_laplacian_neighbours() {
 }
 
 std::vector<int32_t> Smoother::band(int32_t layers) const {
-  std::vector<int32_t> depth(mesh_.num_nodes(), -1), frontier;
+  // Layer by layer, a sweep over the hexes (the node-to-hex table is built for the band, after
+  // this): a hex with a node of the last layer puts its unreached nodes in the next.
+  std::vector<int32_t> depth(mesh_.num_nodes(), -1);
   for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
-    if (constraints_[n].on_surface()) {
-      depth[n] = 0;
-      frontier.push_back(n);
+    if (constraints_[n].on_surface()) depth[n] = 0;
+  for (int32_t layer = 1; layer <= layers; ++layer)
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h) {
+      const int32_t* hex = mesh_.hex(h);
+      if (std::none_of(hex, hex + 8, [&](int32_t n) { return depth[n] == layer - 1; })) continue;
+      for (int k = 0; k < 8; ++k)
+        if (depth[hex[k]] < 0) depth[hex[k]] = layer;
     }
-  for (int32_t layer = 1; layer <= layers; ++layer) {
-    std::vector<int32_t> next;
-    for (int32_t n : frontier)
-      for (int32_t i = node_hexes_.offsets[n]; i < node_hexes_.offsets[n + 1]; ++i)
-        for (int k = 0; k < 8; ++k) {
-          const int32_t m = mesh_.hex(node_hexes_.hexes[i])[k];
-          if (depth[m] >= 0) continue;
-          depth[m] = layer;
-          next.push_back(m);
-        }
-    frontier.swap(next);
-  }
   std::vector<int32_t> nodes;
   for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
     if (depth[n] >= 0 && !constraints_[n].is_fixed()) nodes.push_back(n);

@@ -274,7 +274,7 @@ class Smoother {
   // none where the Laplacian must not move it.
   void find_laplacian_neighbours();
 
-  // Movable nodes within `layers` hex layers of the surface nodes.
+  // Movable nodes within `layers` hex layers of the surface nodes, ascending.
   std::vector<int32_t> band(int32_t layers) const;
 
   void ensure_scratch(std::vector<double>& scratch, int32_t node) const;
@@ -289,9 +289,9 @@ class Smoother {
   const ProjectionSurfaces& projection_;
   const std::vector<SurfaceQuery>& surfaces_;  // the patches
   Box box_;
-  NodeHexes node_hexes_;
   std::vector<int32_t> nodes_;
   std::vector<uint8_t> movable_;  // per node: whether it is a band node
+  NodeHexes node_hexes_;          // of the band nodes and the surface nodes only
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;

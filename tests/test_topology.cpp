@@ -158,6 +158,25 @@ TEST_CASE("topology: node-hex adjacency") {
   CHECK(o.hexes.size() == 6);
 }
 
+TEST_CASE("topology: node-hex adjacency of some nodes") {
+  const HexMesh mesh = grid(3);
+  const NodeHexes all = build_node_hexes(mesh);
+  std::vector<uint8_t> wanted(mesh.num_nodes(), 0);
+  const int32_t centre_node = 1 + 4 * (1 + 4 * 1), corner_node = 0;
+  wanted[centre_node] = wanted[corner_node] = 1;
+  const NodeHexes some = build_node_hexes(mesh, &wanted);
+  REQUIRE(some.offsets.size() == size_t(mesh.num_nodes()) + 1);
+  CHECK(some.hexes.size() == 8 + 1);
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+    if (!wanted[n]) {
+      CHECK(some.count(n) == 0);
+      continue;
+    }
+    CHECK(std::vector<int32_t>(some.begin(n), some.end(n)) ==
+          std::vector<int32_t>(all.begin(n), all.end(n)));
+  }
+}
+
 TEST_CASE("topology: unique edges and duplicate hexes") {
   const HexMesh mesh = grid(3);
   const std::vector<int32_t> edges = unique_edges(mesh);
