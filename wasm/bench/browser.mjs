@@ -42,13 +42,13 @@ try {
       // As the page's own export: the metrics' per-hex arrays under their keys.
       const fields = Object.fromEntries(window.hexcutApp.state.metrics.map((m) => [m.key, mesh.quality[m.field]]));
       const t1 = performance.now();
-      const file = await worker.request('exportMesh', {
+      const chunks = await worker.request('exportMesh', {
         mesh: { positions: mesh.positions, hexVerts: mesh.hexVerts, hexRegion: mesh.hexRegion },
         format: 'vtu',
         fields,
       });
       const exportSeconds = (performance.now() - t1) / 1000;
-      return { report: mesh.report, cut, exportSeconds, vtuBytes: file.length, agent: navigator.userAgent };
+      return { report: mesh.report, cut, exportSeconds, vtuBytes: chunks.reduce((sum, c) => sum + c.length, 0), agent: navigator.userAgent };
     },
     { params, name: chosen.file, bytes },
   );
