@@ -297,23 +297,25 @@ class Fitter {
     for (const auto& pull : pulls) moving.push_back(pull.first);
     std::sort(moving.begin(), moving.end());
     moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
-    auto index = [&](int32_t n) {
-      return std::lower_bound(moving.begin(), moving.end(), n) - moving.begin();
+    // The terms of the sums, found once: (the moving node's index, the neighbour it averages).
+    std::vector<std::pair<size_t, int32_t>> terms;
+    auto add_term = [&](int32_t n, int32_t neighbour) {
+      terms.emplace_back(std::lower_bound(moving.begin(), moving.end(), n) - moving.begin(),
+                         neighbour);
     };
+    for (const auto& [a, b] : edges) {
+      add_term(a, b);
+      add_term(b, a);
+    }
+    for (const auto& [a, b] : pulls) add_term(a, b);
     std::vector<Vec3> sum(moving.size());
     std::vector<int32_t> count(moving.size());
     for (int sweep = 0; sweep < 10; ++sweep) {
       std::fill(count.begin(), count.end(), 0);
-      auto add = [&](int32_t n, int32_t neighbour) {
-        const auto i = index(n);
+      for (const auto& [i, neighbour] : terms) {
         if (count[i]++ == 0) sum[i] = Vec3::Zero();
         sum[i] += out.mesh.node(neighbour);
-      };
-      for (const auto& [a, b] : edges) {
-        add(a, b);
-        add(b, a);
       }
-      for (const auto& [a, b] : pulls) add(a, b);
       for (size_t i = 0; i < moving.size(); ++i) {
         const NodeConstraint& c = out.constraints[moving[i]];
         if (count[i] < 2 || c.is_fixed()) continue;
