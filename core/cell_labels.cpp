@@ -179,13 +179,23 @@ class Repairer {
   std::vector<uint8_t> frozen_;
 };
 
-}  // namespace
-
-double side_value(const std::vector<GridField>& fields, const SideField& side, int32_t node) {
+// The side field at the centre of the cell whose first corner is n0: the least over its
+// cutters of each one's trilinear value there. Interpolating the least of the distances
+// instead would cut a notch where two cutters meet at a sharp edge: at the cells' corners
+// near that edge each distance is negative for the other cutter, so their least averages
+// below zero at a centre that is outside both.
+double centre_value(const std::vector<GridField>& fields, const SideField& side, int32_t n0,
+                    const std::array<int32_t, 8>& corner_offset) {
   double value = INFINITY;
-  for (int32_t c : side.cutters) value = std::min(value, fields[c].sdf[node]);
+  for (int32_t c : side.cutters) {
+    double sum = 0;
+    for (int32_t off : corner_offset) sum += fields[c].sdf[n0 + off];
+    value = std::min(value, sum / 8);
+  }
   return value;
 }
+
+}  // namespace
 
 CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& fields,
                        const std::vector<SideField>& sides, Keep keep) {
@@ -199,10 +209,8 @@ CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& field
       for (int32_t j = 0; j < grid.ny; ++j)
         for (int32_t i = 0; i < grid.nx; ++i) {
           const int32_t n0 = grid.node_id(i, j, k), c = grid.cell_id(i, j, k);
-          // The trilinear value at the centre: a cell is inside when most of it is.
-          double sum = 0;
-          for (int32_t off : corner_offset) sum += side_value(fields, sides[f], n0 + off);
-          const double centre = sum / 8;
+          // A cell is inside when most of it is.
+          const double centre = centre_value(fields, sides[f], n0, corner_offset);
           if (centre < 0) labels.code[c] |= static_cast<uint8_t>(1 << f);
           cost[c] = std::min(cost[c], static_cast<float>(std::abs(centre)));
         }

@@ -39,9 +39,6 @@ struct CellLabels {
   int64_t unresolved = 0;     // grid vertices still non-manifold (0 on success)
 };
 
-// Side field value of a node: the minimum signed distance over its cutters.
-double side_value(const std::vector<GridField>& fields, const SideField& side, int32_t node);
-
 CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& fields,
                        const std::vector<SideField>& sides, Keep keep);
 

@@ -186,10 +186,11 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   // bounding box at 40 cells, 0.33 -> 0.62 for the flange's inside at 160), but elsewhere
   // mostly worse (the two cylinders' outside at 40 cells: 0.56 -> 0.44; the flange's inside at
   // 40: 0.49 -> 0.30). So the other way is tried only where the first is poor, and the better
-  // of the two is kept (the two cylinders' inside at 19 cells: INVALID with the outside, valid
-  // alone). Not with crease capture: there the other side can cost the kept one its creases,
-  // which the worst hex does not show (an L-shaped block inside at 17 cells: min 0.49 -> 0.57,
-  // but two convex edges lost, volume 2 % short).
+  // of the two is kept (the two cylinders' inside at 19 cells, with the notch the cell labels
+  // then cut along their curve: INVALID with the outside, valid alone). Not with crease capture:
+  // there the other side can cost the kept one its creases, which the worst hex does not show (an
+  // L-shaped block inside at 17 cells: min 0.49 -> 0.57, but two convex edges lost, volume 2 %
+  // short).
   const bool may_try_other_way =
       options.smooth_iterations > 0 && options.crease_degrees >= 180 &&
       (inside_overlaps ||

@@ -54,8 +54,9 @@ KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<Gr
 
 // The smoother's path is fragile where a cut is hard: a mesh it leaves invalid, or with flat
 // hexes that only their nodes let go of the surface could mend, is often better with another
-// number of Laplacian sweeps (the two cylinders at 19 cells: kept whole INVALID with 20, valid
-// with 5, 10, 15, 25, 30 or 40, 0.40 at 30; their inside 0.048 with 20, 0.41 with 30). Such a
+// number of Laplacian sweeps (the two cylinders at 19 cells with a notch that the cell labels
+// then cut along their curve: kept whole INVALID with 20, valid with 5, 10, 15, 25, 30 or 40,
+// 0.40 at 30; their inside 0.048 with 20, 0.41 with 30). Such a
 // `kept` part is meshed again, its cutters classified anew (their fields are gone once
 // fitted), with 1.5 times the sweeps, then half, until one is above kMeshAgainBelow; the best
 // by the worst hex is kept, with a warning that gives each result. False when cancelled.

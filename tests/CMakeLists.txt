@@ -26,6 +26,7 @@ add_executable(hexcut_tests
   test_self_intersection.cpp
   test_hostile_input.cpp
   test_cut_hostile.cpp
+  test_kept_part_meshing.cpp
   test_triangle_box.cpp
   test_node_constraint.cpp
   test_union_boundary.cpp

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/cut.h"
 #include "core/cutter_io.h"
@@ -114,6 +115,19 @@ CutResult valid_block_cut(const std::string& file, int64_t cells) {
   return std::move(result.value());
 }
 
+// The two cylinders cut in `box` (none: their bounding box with the default margin).
+CutResult two_cylinders_cut(std::optional<Box> box, int64_t cells, Keep keep) {
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  CutOptions options;
+  options.box = box;
+  options.cells = cells;
+  options.keep = keep;
+  auto result = cut(set->surfaces, options);
+  REQUIRE(result.ok());
+  return std::move(result.value());
+}
+
 }  // namespace
 
 TEST_CASE("cut models: the paper's cases at 20 cells") {
@@ -202,15 +216,8 @@ TEST_CASE("cut models: two cylinders at 19 cells, their axes between grid planes
 // The two cylinders with --keep inside (their curve re-entrant in the part), checked: one
 // region of the union's volume inside the block.
 CutResult inside_of_two_cylinders(int64_t cells) {
-  auto set = load_cutters(kModels + "/two_cylinders.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = cells;
-  options.keep = Keep::kInside;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  CutResult r = std::move(result.value());
+  CutResult r =
+      two_cylinders_cut(Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)}, cells, Keep::kInside);
   CHECK(region_volumes(r.mesh).size() == 1);
   CHECK(mesh_volume(r.mesh) ==
         Approx(model_value("two_cylinders", "union_inside_block_analytic")).epsilon(0.01));
@@ -232,9 +239,21 @@ TEST_CASE("cut models: the inside of the two cylinders, their curve re-entrant i
   }
 }
 
-TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with plain steps") {
-  // The two cylinders at 29 cells: 0.45 either way, the first kept.
+TEST_CASE("cut models: no notch along the curve where the two cylinders meet") {
+  // At 29 cells the cell at (0.21, 0, 0.21), outside both cylinders, was labelled inside (the
+  // least of their distances averaged over its corners is negative there): min scaled Jacobian
+  // 0.45 after two smoothings.
   const CutResult r = valid_block_cut("two_cylinders.glb", 29);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
+  CHECK(r.stats.smoothing_passes == 1);
+}
+
+TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with plain steps") {
+  // The two cylinders in a block off their axes at 24 cells: a hex below 0.5 where a boundary
+  // quad straddles the curve where they meet.
+  const CutResult r =
+      two_cylinders_cut(Box{Vec3(-0.47, -0.43, -0.41), Vec3(0.53, 0.57, 0.59)}, 24, Keep::kOutside);
+  CHECK(r.check.valid());
   CHECK(r.stats.smoothing_passes == 2);
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.45);
   CHECK(r.stats.released_nodes == 0);
@@ -244,14 +263,7 @@ TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   // The inside of the two cylinders in their own bounding box at 19 cells: a hex at the rim
   // of a cap stayed flat (min scaled Jacobian -0.003, 17 hexes below 0.5) with its nodes
   // held on the side. Let go, smoothed and brought back as far as the hexes allow:
-  auto set = load_cutters(kModels + "/two_cylinders.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.cells = 19;
-  options.keep = Keep::kInside;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  const CutResult& r = result.value();
+  const CutResult r = two_cylinders_cut(std::nullopt, 19, Keep::kInside);
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.5);
   CHECK(r.stats.released_nodes > 0);
@@ -259,47 +271,30 @@ TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   CHECK(r.stats.released_departure_cells > 0);
   CHECK(r.stats.released_departure_cells < 0.2);
   // Every other node of the cut surface is on it: the reported departure bounds them all.
+  auto set = load_cutters(kModels + "/two_cylinders.glb");
+  REQUIRE(set.ok());
   CHECK(surface_distance_in_cells(r, set->surfaces) <= r.stats.released_departure_cells + 1e-6);
   CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
     return w.find("let go of the cutting surface") != std::string::npos;
   }));
 }
 
-TEST_CASE("cut models: the inside of the two cylinders at 19 cells, meshed again") {
-  // Meshed with the outside, a boundary quad has the curve along its diagonal on the
-  // re-entrant side and the buffer hex under it stays flat, even with its nodes let go of the
-  // surfaces; meshed alone (tried since the first way is poor) it is valid but poor (min
-  // scaled Jacobian 0.048). Both ways again with 30 Laplacian sweeps instead of 20: 0.41.
-  const CutResult r = inside_of_two_cylinders(19);
-  CHECK(r.stats.meshings == 4);
+TEST_CASE("cut models: the two cylinders at 19 cells, inside and both sides") {
+  // With the notch that the cell labels cut along their curve, 20 Laplacian sweeps left flat
+  // hexes there that stayed flat with their nodes let go of the surfaces: both sides kept were
+  // valid only when meshed again with 30 sweeps (0.40), the inside meshed alone 0.048 (again
+  // with 30: 0.41). Without it, one meshing gives 0.64 either way.
+  const CutResult inside = inside_of_two_cylinders(19);
+  CHECK(inside.check.valid());
+  CHECK(inside.stats.meshings == 1);
+  CHECK(inside.quality[Metric::kScaledJacobian].min >= 0.6);
+  const CutResult r =
+      two_cylinders_cut(Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)}, 19, Keep::kAll);
   CHECK(r.check.valid());
-  CHECK(r.quality[Metric::kScaledJacobian].min > 0.3);
-  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
-    return w.find("(in the end worst scaled Jacobian 0.048); meshed again with 30") !=
-           std::string::npos;
-  }));
-}
-
-TEST_CASE("cut models: both sides of the two cylinders at 19 cells, meshed again") {
-  // With both sides kept there is no other way; with 20 Laplacian sweeps flat hexes stay at
-  // the curve, even with their nodes let go of the surfaces. Meshed again with 30, valid.
-  auto set = load_cutters(kModels + "/two_cylinders.glb");
-  REQUIRE(set.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 19;
-  options.keep = Keep::kAll;
-  auto result = cut(set->surfaces, options);
-  REQUIRE(result.ok());
-  const CutResult& r = result.value();
-  CHECK(r.check.valid());
-  CHECK(r.stats.meshings == 2);
-  CHECK(r.quality[Metric::kScaledJacobian].min > 0.3);
+  CHECK(r.stats.meshings == 1);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
   CHECK(region_volumes(r.mesh).size() == 2);
   CHECK(mesh_volume(r.mesh) == Approx(1.0).epsilon(1e-9));
-  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
-    return w.find("meshed again with 30: worst scaled Jacobian") != std::string::npos;
-  }));
 }
 
 TEST_CASE("cut models: the outside of the cylinder in its bounding box, around its rims") {

@@ -97,6 +97,32 @@ TEST_CASE("cut steps: signs far from the surface come from the flood, not from q
   CHECK(inside > 0);
 }
 
+TEST_CASE("cut steps: a union's cells are inside when inside one of its cutters") {
+  // Two half-spaces, x < 0.6 and z < 0.6, meet at a 90 degree edge. The cells of spacing
+  // 0.25 whose centres have x and z of 0.625 or more are outside both. The least distance,
+  // averaged over the corners of the cell (0.5..0.75)^2, is (-0.1 - 0.1 - 0.1 + 0.15) / 4 < 0:
+  // that rule would cut a notch along the edge; each cutter's own average is +0.025.
+  const GridSpec grid = grid_spec(Box{Vec3(0, 0, 0), Vec3(1, 0.25, 1)}, 4, 1, 4).value();
+  std::vector<double> below_x(grid.num_nodes()), below_z(grid.num_nodes());
+  for (int k = 0; k <= 4; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 4; ++i) {
+        const Vec3 p = grid.node_position(i, j, k);
+        below_x[grid.node_id(i, j, k)] = p.x() - 0.6;
+        below_z[grid.node_id(i, j, k)] = p.z() - 0.6;
+      }
+  const std::vector<GridField> fields = {field_from_corner_values(grid, below_x),
+                                         field_from_corner_values(grid, below_z)};
+  const std::vector<SideField> sides = {{{0, 1}}};
+  const CellLabels labels = label_cells(grid, fields, sides, Keep::kOutside);
+  CHECK(labels.relabelled == 0);
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 4; ++i) {
+      INFO("cell " << i << ", " << k);
+      CHECK(code_is_kept(labels.code[grid.cell_id(i, 0, k)], Keep::kOutside) == (i >= 2 && k >= 2));
+    }
+}
+
 TEST_CASE("cut steps: an edge checkerboard is repaired") {
   // 2x2x1 cells; cells (0,0) and (1,1) inside, (1,0) and (0,1) outside: the middle edge is
   // shared by two inside cells that touch only along it.
