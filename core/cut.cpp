@@ -175,10 +175,12 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   // hexes on both sides hold the surface nodes), the other side going afterwards. Keeping the
   // inside of overlapping closed cutters, the curve where they meet is re-entrant in the part:
   // meshed alone, the smoother folded the boundary quads along it into fins (inverted hexes at
-  // 8 of 35 resolutions of the two cylinders), so those are meshed with the outside first.
+  // 8 of 35 resolutions of the two cylinders) while the cell labels cut notches along it;
+  // since de2c64a alone is as good (two cylinders, 16-48 cells in two boxes: all 66 valid,
+  // mean min scaled Jacobian 0.626 with the outside, 0.630 alone) at half the time, and the
+  // other way is tried where alone is poor.
   const bool inside_overlaps =
       options.keep == Keep::kInside && closed_cutters_overlap(fields, sides);
-  const Keep first_way = inside_overlaps ? Keep::kAll : options.keep;
   // The sharp edges of a closed cutter that bend into the kept part are re-entrant too: its
   // convex ones keeping the outside (the cylinders' rims), its concave ones keeping the inside
   // (the flange's shoulders). Meshed with the other side they fare better where the kept side
@@ -199,14 +201,13 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
        (options.keep == Keep::kInside &&
         closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
   const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
-  const Ways ways{first_way, may_try_other_way};
   int64_t meshings = 0;
-  KeptPart kept = mesh_best_way(inputs, ways, fields, result, meshings);
+  KeptPart kept = mesh_best_way(inputs, may_try_other_way, fields, result, meshings);
   if (cancelled) return Status::error("cancelled");
   if (kept.fitted.mesh.num_hexes() == 0)
     return Status::error(
         "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
-  if (!mesh_again_if_poor(inputs, ways, classify, result, kept, meshings))
+  if (!mesh_again_if_poor(inputs, may_try_other_way, classify, result, kept, meshings))
     return Status::error("cancelled");
   result.stats = kept.stats;
   result.stats.meshings = meshings;

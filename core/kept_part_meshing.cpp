@@ -126,12 +126,12 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
 
 }  // namespace
 
-KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<GridField>& fields,
-                       const CutResult& so_far, int64_t& meshings) {
-  KeptPart kept = mesh_kept_part(in, ways.first_way, fields, !ways.may_try_other_way, so_far);
+KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
+                       std::vector<GridField>& fields, const CutResult& so_far, int64_t& meshings) {
+  KeptPart kept = mesh_kept_part(in, in.options.keep, fields, !may_try_other_way, so_far);
   ++meshings;
   // A pass over every hex: only where another way may be tried.
-  const double first = in.cancelled || !ways.may_try_other_way ? INFINITY : grade(kept.fitted.mesh);
+  const double first = in.cancelled || !may_try_other_way ? INFINITY : grade(kept.fitted.mesh);
   // The second meshing costs up to five times the first: every gain measured was from below
   // 0.35, and the flange's inside at 40 cells (0.49) got worse (0.30).
   constexpr double kTryOtherWayBelow = 0.45;
@@ -139,15 +139,14 @@ KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<Gr
     fields.clear();
     return kept;
   }
-  const Keep other_way = ways.first_way == Keep::kAll ? in.options.keep : Keep::kAll;
-  KeptPart other = mesh_kept_part(in, other_way, fields, true, so_far);
+  KeptPart other = mesh_kept_part(in, Keep::kAll, fields, true, so_far);
   ++meshings;
   if (!in.cancelled && other.fitted.mesh.num_hexes() > 0 && grade(other.fitted.mesh) > first)
     return other;
   return kept;
 }
 
-bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
+bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
   constexpr double kMeshAgainBelow = 0.2;
@@ -172,7 +171,7 @@ bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
                                options, in.report, in.cancelled, in.clock};
     std::vector<GridField> fields = classify();
     in.clock.end("classify");
-    KeptPart part = mesh_best_way(inputs, ways, fields, so_far, meshings);
+    KeptPart part = mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
     if (in.cancelled) return false;
     const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
     note += std::string(again ? ", " : "; meshed again ") + "with " + std::to_string(sweeps) +

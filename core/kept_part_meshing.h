@@ -39,18 +39,11 @@ struct MeshingInputs {
   StageClock& clock;
 };
 
-// How the kept part may be meshed (see cut()): first `first_way`; where `may_try_other_way`
-// and the first is poor, the other way too.
-struct Ways {
-  Keep first_way;
-  bool may_try_other_way;
-};
-
-// The kept part meshed the first way and, where that is poor and the other way may be tried,
-// the other way too: the better of the two by the worst hex. Uses up `fields`; adds the ways
-// tried to `meshings`.
-KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<GridField>& fields,
-                       const CutResult& so_far, int64_t& meshings);
+// The kept part meshed alone and, where that is poor and `may_try_other_way`, with the other
+// side while smoothing too (see cut()): the better of the two by the worst hex. Uses up
+// `fields`; adds the ways tried to `meshings`.
+KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
+                       std::vector<GridField>& fields, const CutResult& so_far, int64_t& meshings);
 
 // The smoother's path is fragile where a cut is hard: a mesh it leaves invalid, or with flat
 // hexes that only their nodes let go of the surface could mend, is often better with another
@@ -60,7 +53,7 @@ KeptPart mesh_best_way(const MeshingInputs& in, const Ways& ways, std::vector<Gr
 // `kept` part is meshed again, its cutters classified anew (their fields are gone once
 // fitted), with 1.5 times the sweeps, then half, until one is above kMeshAgainBelow; the best
 // by the worst hex is kept, with a warning that gives each result. False when cancelled.
-bool mesh_again_if_poor(const MeshingInputs& in, const Ways& ways,
+bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings);
 

@@ -260,12 +260,13 @@ TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with
 }
 
 TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
-  // The inside of the two cylinders in their own bounding box at 19 cells: a hex at the rim
-  // of a cap stayed flat (min scaled Jacobian -0.003, 17 hexes below 0.5) with its nodes
-  // held on the side. Let go, smoothed and brought back as far as the hexes allow:
-  const CutResult r = two_cylinders_cut(std::nullopt, 19, Keep::kInside);
+  // Both sides of the two cylinders in their own bounding box at 19 cells: hexes at the rim of
+  // a cap stay flat with their nodes held on the surfaces (so did one of the inside, at
+  // -0.003, while the inside was meshed with the outside first). Let go, smoothed and brought back
+  // as far as the hexes allow:
+  const CutResult r = two_cylinders_cut(std::nullopt, 19, Keep::kAll);
   CHECK(r.check.valid());
-  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.5);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
   CHECK(r.stats.released_nodes > 0);
   CHECK(r.stats.released_nodes <= 8);  // the nodes of the flat hex's neighbourhood only
   CHECK(r.stats.released_departure_cells > 0);

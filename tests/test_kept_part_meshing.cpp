@@ -39,16 +39,15 @@ TEST_CASE("kept part: a part left with an inverted hex is meshed again with more
   const bool cancelled = false;
   const ProgressFn report = [](const std::string&, double) { return true; };
   const MeshingInputs in{grid, sides, unions, projection, options, report, cancelled, clock};
-  const Ways ways{Keep::kAll, false};
   const CutResult so_far;
   std::vector<GridField> fields = classify();
   int64_t meshings = 0;
-  KeptPart kept = mesh_best_way(in, ways, fields, so_far, meshings);
+  KeptPart kept = mesh_best_way(in, false, fields, so_far, meshings);
   REQUIRE(meshings == 1);
   REQUIRE(check_mesh(kept.fitted.mesh).valid());
   REQUIRE_FALSE(kept.had_bad_hexes);
   // Untouched, a part without bad hexes is left as it is.
-  REQUIRE(mesh_again_if_poor(in, ways, classify, so_far, kept, meshings));
+  REQUIRE(mesh_again_if_poor(in, false, classify, so_far, kept, meshings));
   CHECK(meshings == 1);
 
   // Corner 0 of hex 0 mirrored through corner 6: hex 0 is inverted.
@@ -57,7 +56,7 @@ TEST_CASE("kept part: a part left with an inverted hex is meshed again with more
   mesh.set_node(corner[0], 2 * mesh.node(corner[6]) - mesh.node(corner[0]));
   REQUIRE_FALSE(check_mesh(mesh).valid());
   kept.had_bad_hexes = true;
-  REQUIRE(mesh_again_if_poor(in, ways, classify, so_far, kept, meshings));
+  REQUIRE(mesh_again_if_poor(in, false, classify, so_far, kept, meshings));
   // Meshed again with 30 sweeps, which is valid: the one with 10 is not tried.
   CHECK(meshings == 2);
   CHECK(check_mesh(kept.fitted.mesh).valid());
