@@ -187,11 +187,8 @@ class Repairer {
 double centre_value(const std::vector<GridField>& fields, const SideField& side, int32_t n0,
                     const std::array<int32_t, 8>& corner_offset) {
   double value = INFINITY;
-  for (int32_t c : side.cutters) {
-    double sum = 0;
-    for (int32_t off : corner_offset) sum += fields[c].sdf[n0 + off];
-    value = std::min(value, sum / 8);
-  }
+  for (int32_t c : side.cutters)
+    value = std::min(value, cell_centre_value(fields[c], n0, corner_offset));
   return value;
 }
 

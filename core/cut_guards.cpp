@@ -160,15 +160,12 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
     // is negative. A closed piece changes a cell it holds; a sheet, the cells behind it when
     // some are in front.
     bool inside = false, outside = false;
-    const std::vector<double>& sdf = fields[p].sdf;
     const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
     for (int32_t k = 0; k < grid.nz && !(inside && outside); ++k)
       for (int32_t j = 0; j < grid.ny; ++j)
         for (int32_t i = 0; i < grid.nx; ++i) {
-          const int32_t n0 = grid.node_id(i, j, k);
-          double sum = 0;
-          for (int32_t off : corner_offset) sum += sdf[n0 + off];
-          (sum < 0 ? inside : outside) = true;
+          const bool holds = cell_centre_value(fields[p], grid.node_id(i, j, k), corner_offset) < 0;
+          (holds ? inside : outside) = true;
         }
     if (inside && (outside || cutters.pieces[p].closed)) changes[cutters.source[p]] = 1;
   }

@@ -2,6 +2,8 @@
 // around the surface, signs elsewhere by flooding the grid from the band (no query per node).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/grid.h"
@@ -15,6 +17,15 @@ struct GridField {
   std::vector<double> sdf;
   double band = 0;
 };
+
+// The trilinear value of `field` at the centre of the cell whose first corner is node n0 (its
+// corners at n0 + GridSpec::cell_corner_offsets()).
+inline double cell_centre_value(const GridField& field, int32_t n0,
+                                const std::array<int32_t, 8>& corner_offset) {
+  double sum = 0;
+  for (int32_t off : corner_offset) sum += field.sdf[n0 + off];
+  return sum / 8;
+}
 
 // `band` must be at least the cell diagonal, so that every grid edge the surface crosses has
 // both end nodes in the band; then flooding the rest never crosses the surface.
