@@ -261,9 +261,9 @@ TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with
 
 TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   // Both sides of the two cylinders in their own bounding box at 19 cells: hexes at the rim of
-  // a cap stay flat with their nodes held on the surfaces (so did one of the inside, at
-  // -0.003, while the inside was meshed with the outside first). Let go, smoothed and brought back
-  // as far as the hexes allow:
+  // a cap stay flat with their nodes held on the surfaces (the inside had one, at -0.003,
+  // while it was meshed with the outside first). Let go, smoothed and brought back as far as
+  // the hexes allow:
   const CutResult r = two_cylinders_cut(std::nullopt, 19, Keep::kAll);
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
