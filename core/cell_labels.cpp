@@ -192,22 +192,41 @@ double centre_value(const std::vector<GridField>& fields, const SideField& side,
   return value;
 }
 
+// The exact signed distance of p to the side field: the least over its cutters.
+double exact_value(const std::vector<SurfaceQuery>& cutters, const SideField& side, const Vec3& p) {
+  double value = INFINITY;
+  for (int32_t c : side.cutters) value = std::min(value, cutters[c].closest(p).signed_distance(p));
+  return value;
+}
+
 }  // namespace
 
 CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& fields,
-                       const std::vector<SideField>& sides, Keep keep) {
+                       const std::vector<SideField>& sides, Keep keep,
+                       const std::vector<SurfaceQuery>* cutters) {
   CellLabels labels;
   const size_t num_cells = static_cast<size_t>(grid.num_cells());
   labels.code.assign(num_cells, 0);
   std::vector<float> cost(num_cells, INFINITY);
   const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
+  const Vec3 half_cell = grid.spacing() / 2;
+  const double near = half_cell.norm();
+  // Closer to the surface than this, the exact side of a centre is not worth more than the
+  // trilinear one, which over-estimates a smooth convex surface's distance by only its
+  // curvature error (rows of centres near where a cylinder is tangent to a grid plane:
+  // deciding those by the exact side labelled one-cell ridges there, 0.64 -> 0.29 at 32 cells).
+  const double on_surface = 0.05 * grid.spacing().minCoeff();
   for (size_t f = 0; f < sides.size(); ++f) {
     for (int32_t k = 0; k < grid.nz; ++k)
       for (int32_t j = 0; j < grid.ny; ++j)
         for (int32_t i = 0; i < grid.nx; ++i) {
           const int32_t n0 = grid.node_id(i, j, k), c = grid.cell_id(i, j, k);
-          // A cell is inside when most of it is.
-          const double centre = centre_value(fields, sides[f], n0, corner_offset);
+          double centre = centre_value(fields, sides[f], n0, corner_offset);
+          if (cutters && std::abs(centre) < near) {
+            const double exact =
+                exact_value(*cutters, sides[f], grid.node_position(i, j, k) + half_cell);
+            if (std::abs(exact) > on_surface) centre = exact;
+          }
           if (centre < 0) labels.code[c] |= static_cast<uint8_t>(1 << f);
           cost[c] = std::min(cost[c], static_cast<float>(std::abs(centre)));
         }

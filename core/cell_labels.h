@@ -9,6 +9,7 @@
 #include "core/cut.h"
 #include "core/grid.h"
 #include "core/grid_field.h"
+#include "core/surface_query.h"
 
 namespace hexcut {
 
@@ -39,7 +40,12 @@ struct CellLabels {
   int64_t unresolved = 0;     // grid vertices still non-manifold (0 on success)
 };
 
+// A cell is inside a side field when its centre is. Where the trilinear value of the fields
+// there is within half a cell diagonal of zero and `cutters` (the fields' surfaces) are given,
+// the centre's exact signed distance decides: the trilinear value over-estimates the distance
+// near a convex edge, so the cells along it whose centres are inside would be cut away.
 CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& fields,
-                       const std::vector<SideField>& sides, Keep keep);
+                       const std::vector<SideField>& sides, Keep keep,
+                       const std::vector<SurfaceQuery>* cutters = nullptr);
 
 }  // namespace hexcut

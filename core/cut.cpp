@@ -200,7 +200,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
         closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConvex)) ||
        (options.keep == Keep::kInside &&
         closed_cutter_has_crease(cutters, grid.box, CreaseBend::kConcave)));
-  const MeshingInputs inputs{grid, sides, unions, projection, options, report, cancelled, clock};
+  const MeshingInputs inputs{grid,    sides,  queries,   unions, projection,
+                             options, report, cancelled, clock};
   int64_t meshings = 0;
   KeptPart kept = mesh_best_way(inputs, may_try_other_way, fields, result, meshings);
   if (cancelled) return Status::error("cancelled");

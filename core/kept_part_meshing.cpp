@@ -84,7 +84,7 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   part.stats = so_far.stats;
   part.warnings = so_far.warnings;
   if (!in.report("label", 0)) return part;
-  const CellLabels labels = label_cells(in.grid, fields, in.sides, mesh_keep);
+  const CellLabels labels = label_cells(in.grid, fields, in.sides, mesh_keep, &in.cutters);
   part.stats.relabelled_cells = labels.relabelled;
   part.stats.nonmanifold_vertices = labels.unresolved;
   if (labels.unresolved > 0)
@@ -167,7 +167,7 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     if (best >= kMeshAgainBelow || sweeps < 1 || sweeps == sweeps_given) continue;
     CutOptions options = in.options;
     options.smooth_iterations = sweeps;
-    const MeshingInputs inputs{in.grid, in.sides,  in.unions,    in.projection,
+    const MeshingInputs inputs{in.grid, in.sides,  in.cutters,   in.unions, in.projection,
                                options, in.report, in.cancelled, in.clock};
     std::vector<GridField> fields = classify();
     in.clock.end("classify");

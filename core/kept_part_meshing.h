@@ -31,6 +31,7 @@ struct KeptPart {
 struct MeshingInputs {
   const GridSpec& grid;
   const std::vector<SideField>& sides;
+  const std::vector<SurfaceQuery>& cutters;  // of the fields, per cutter
   const UnionBoundary& unions;
   const ProjectionSurfaces& projection;
   const CutOptions& options;

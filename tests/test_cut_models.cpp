@@ -260,11 +260,13 @@ TEST_CASE("cut models: a smoothing that leaves a poor or flat hex is redone with
 }
 
 TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
-  // Both sides of the two cylinders in their own bounding box at 19 cells: hexes at the rim of
-  // a cap stay flat with their nodes held on the surfaces (the inside had one, at -0.003,
-  // while it was meshed with the outside first). Let go, smoothed and brought back as far as
-  // the hexes allow:
-  const CutResult r = two_cylinders_cut(std::nullopt, 19, Keep::kAll);
+  // Both sides of the two cylinders in a block off their axes at 27 cells: a hex where a
+  // boundary quad straddles the curve where they meet stays flat with its nodes held on the
+  // surfaces (in their own bounding box at 19 cells too, until the cell labels took the exact
+  // side of centres near the surface). Let go, smoothed and brought back as far as the hexes
+  // allow:
+  const CutResult r =
+      two_cylinders_cut(Box{Vec3(-0.52, -0.56, -0.45), Vec3(0.48, 0.44, 0.55)}, 27, Keep::kAll);
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
   CHECK(r.stats.released_nodes > 0);
@@ -299,8 +301,11 @@ TEST_CASE("cut models: the two cylinders at 19 cells, inside and both sides") {
 }
 
 TEST_CASE("cut models: the outside of the cylinder in its bounding box, around its rims") {
-  // Re-entrant in the kept part, the rims are meshed with the inside while smoothing where the
-  // outside alone is poor: its boundary quads folded along them (min scaled Jacobian 0.32).
+  // Re-entrant in the kept part, the rims were bevelled by the cell labels while they took the
+  // trilinear distance at every centre (16 cells along them, their centres inside, labelled
+  // outside): meshed alone the outside's boundary quads folded there (min scaled Jacobian
+  // 0.32), and it was meshed with the inside while smoothing (0.64, two meshings). With the
+  // exact side of the centres near the surface, one meshing does:
   auto set = load_cutters(kModels + "/cylinder.glb");
   REQUIRE(set.ok());
   CutOptions options;
@@ -310,20 +315,33 @@ TEST_CASE("cut models: the outside of the cylinder in its bounding box, around i
   const CutResult& r = result.value();
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
-  CHECK(r.stats.meshings == 2);
+  CHECK(r.stats.meshings == 1);
   CHECK(region_volumes(r.mesh).size() == 1);
   const Vec3 size = r.stats.box.size();
   CHECK(mesh_volume(r.mesh) ==
         Approx(size.prod() - model_value("cylinder", "mesh_volume")).epsilon(0.01));
   CHECK(surface_distance_in_cells(r, set->surfaces) < 0.3);
-  // The two cylinders in theirs at 40 cells: the outside alone is the better way (0.56, with
-  // the inside 0.44), and is kept (at 80 cells: 0.33 alone, 0.46 with the inside).
+  // The two cylinders in theirs at 40 cells, their rims there too: the outside alone (0.67)
+  // is kept.
   auto two = load_cutters(kModels + "/two_cylinders.glb");
   REQUIRE(two.ok());
   auto outside = cut(two->surfaces, options);
   REQUIRE(outside.ok());
   CHECK(outside->check.valid());
-  CHECK(outside->quality[Metric::kScaledJacobian].min >= 0.55);
+  CHECK(outside->stats.meshings == 1);
+  CHECK(outside->quality[Metric::kScaledJacobian].min >= 0.6);
+}
+
+TEST_CASE(
+    "cut models: the inside of overlapping cutters meshed with the outside where alone is poor") {
+  // The two cylinders in a block off their axes at 19 cells: meshed alone their inside is
+  // below 0.45, with the outside while smoothing 0.56.
+  const CutResult r =
+      two_cylinders_cut(Box{Vec3(-0.47, -0.43, -0.41), Vec3(0.53, 0.57, 0.59)}, 19, Keep::kInside);
+  CHECK(r.check.valid());
+  CHECK(r.stats.meshings == 2);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.55);
+  CHECK(region_volumes(r.mesh).size() == 1);
 }
 
 TEST_CASE("cut models: cylinder rims as feature curves") {

@@ -123,6 +123,30 @@ TEST_CASE("cut steps: a union's cells are inside when inside one of its cutters"
     }
 }
 
+TEST_CASE("cut steps: a cell whose centre is inside a convex edge is inside") {
+  // A box cutter's edge along y at x = z = 1.7 crosses the cell (1..2, 0..1, 1..2), whose centre
+  // is 0.2 inside both faces. Its corners' distances average (-0.7 + 0.3 + 0.3 + 0.18^0.5) / 4
+  // = +0.081: by the trilinear value alone it is outside, and the edge would be bevelled.
+  const GridSpec grid = grid_spec(Box{Vec3(0, 0, 0), Vec3(3, 1, 3)}, 3, 1, 3).value();
+  const std::vector<TriSurface> cutters = {test::axis_box(Vec3(-1, -1, -1), Vec3(1.7, 2, 1.7))};
+  std::vector<SurfaceQuery> queries;
+  queries.emplace_back(cutters[0]);
+  const std::vector<GridField> fields = {
+      compute_grid_field(grid, queries[0], 1.05 * grid.spacing().norm())};
+  const std::vector<SideField> sides = {{{0}}};
+  const int32_t edge_cell = grid.cell_id(1, 0, 1);
+  CHECK(cell_centre_value(fields[0], grid.node_id(1, 0, 1), grid.cell_corner_offsets()) ==
+        Approx((-0.7 + 0.6 + std::sqrt(0.18)) / 4));
+  CHECK(label_cells(grid, fields, sides, Keep::kOutside).code[edge_cell] == 0);
+  const CellLabels labels = label_cells(grid, fields, sides, Keep::kOutside, &queries);
+  CHECK(labels.relabelled == 0);
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) {
+      INFO("cell " << i << ", " << k);
+      CHECK(labels.code[grid.cell_id(i, 0, k)] == (i <= 1 && k <= 1));
+    }
+}
+
 TEST_CASE("cut steps: an edge checkerboard is repaired") {
   // 2x2x1 cells; cells (0,0) and (1,1) inside, (1,0) and (0,1) outside: the middle edge is
   // shared by two inside cells that touch only along it.

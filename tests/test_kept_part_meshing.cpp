@@ -38,7 +38,8 @@ TEST_CASE("kept part: a part left with an inverted hex is meshed again with more
   StageClock clock(timings);
   const bool cancelled = false;
   const ProgressFn report = [](const std::string&, double) { return true; };
-  const MeshingInputs in{grid, sides, unions, projection, options, report, cancelled, clock};
+  const MeshingInputs in{grid,    sides,  queries,   unions, projection,
+                         options, report, cancelled, clock};
   const CutResult so_far;
   std::vector<GridField> fields = classify();
   int64_t meshings = 0;
