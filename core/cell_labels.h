@@ -42,8 +42,9 @@ struct CellLabels {
 
 // A cell is inside a side field when its centre is. Where the trilinear value of the fields
 // there is within half a cell diagonal of zero and `cutters` (the fields' surfaces) are given,
-// the centre's exact signed distance decides: the trilinear value over-estimates the distance
-// near a convex edge, so the cells along it whose centres are inside would be cut away.
+// the centre's exact signed distance decides, unless the centre is within 5 % of a cell of the
+// surface: the trilinear value over-estimates the distance near a convex edge, so the cells
+// along it whose centres are inside would be cut away.
 CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& fields,
                        const std::vector<SideField>& sides, Keep keep,
                        const std::vector<SurfaceQuery>* cutters = nullptr);
