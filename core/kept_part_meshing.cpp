@@ -109,9 +109,14 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   if (in.options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = in.options.smooth_iterations;
+    // Other sweep counts only for the kept side's first smoothing: they mended none of the
+    // tangles left with both sides meshed (the elephant's thin parts at 45 to 81 cells, -0.39
+    // at 51) or after the surfaces let go, and doubled the time of those cuts.
+    smooth.retry_other_sweeps = mesh_keep == in.options.keep;
     const SmoothStats s = smooth_mesh(part.fitted.mesh, part.fitted.constraints, in.projection,
                                       in.unions, in.grid.box, smooth, in.report);
     if (in.cancelled) return part;
+    smooth.retry_other_sweeps = false;
     part.stats.smoothed_nodes = s.band_nodes;
     part.stats.smoothing_passes = s.passes;
     part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
@@ -163,8 +168,8 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                      " Laplacian sweeps left inverted or flat hexes (in the end " +
                      worst_text(best) + ")";
   bool again = false;
-  for (const int32_t sweeps : {sweeps_given * 3 / 2, sweeps_given / 2}) {
-    if (best >= kMeshAgainBelow || sweeps < 1 || sweeps == sweeps_given) continue;
+  for (const int32_t sweeps : other_sweep_counts(sweeps_given)) {
+    if (best >= kMeshAgainBelow) continue;
     CutOptions options = in.options;
     options.smooth_iterations = sweeps;
     const MeshingInputs inputs{in.grid, in.sides,  in.cutters,   in.unions, in.projection,

@@ -69,6 +69,13 @@ void run_steps(smoothing::Smoother& smoother, const UnionBoundary& unions,
 
 }  // namespace
 
+std::vector<int32_t> other_sweep_counts(int32_t sweeps) {
+  std::vector<int32_t> counts;
+  for (const int32_t other : {sweeps * 3 / 2, sweeps / 2})
+    if (other >= 1 && other != sweeps) counts.push_back(other);
+  return counts;
+}
+
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress) {
@@ -89,36 +96,52 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       constraints[band[i]] = held[i];
     }
   };
-  std::vector<Vec3> start;
-  std::vector<NodeConstraint> start_constraints;
-  double first_worst = 0;
+  std::vector<Vec3> start, best;
+  std::vector<NodeConstraint> start_constraints, best_constraints;
+  double best_worst = 0;
   {
     smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
     band = smoother.nodes();
     stats.band_nodes = static_cast<int64_t>(band.size());
     stats.passes = 1;
-    const bool may_redo = options.lengthen_newton_steps;
-    if (may_redo) save(start, start_constraints);
+    save(start, start_constraints);
     run_steps(smoother, unions, options, progress, stats);
-    first_worst = smoother.worst_quality();
-    if (!may_redo || first_worst >= cube(options.redo_below)) return stats;
+    best_worst = smoother.worst_quality();
   }
-  if (progress && !progress("smooth", 0)) return stats;
-  std::vector<Vec3> first;
-  std::vector<NodeConstraint> first_constraints;
-  save(first, first_constraints);
-  const SmoothStats first_stats = stats;
-  restore(start, start_constraints);
-  SmoothOptions plain = options;
-  plain.lengthen_newton_steps = false;
-  smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
-  stats.optimised_nodes = 0;
-  run_steps(smoother, unions, plain, progress, stats);
-  stats.passes = 2;
-  if (smoother.worst_quality() < first_worst) {
-    restore(first, first_constraints);
-    stats.optimised_nodes = first_stats.optimised_nodes;
+  // The redos from the fitted mesh, in turn while the best result has a hex below
+  // `redo_below`: with plain Newton steps, then, while it is still invalid, with other sweep
+  // counts.
+  std::vector<SmoothOptions> redos;
+  if (options.lengthen_newton_steps) {
+    redos.push_back(options);
+    redos.back().lengthen_newton_steps = false;
   }
+  if (options.retry_other_sweeps)
+    for (const int32_t sweeps : other_sweep_counts(options.laplacian_iterations)) {
+      redos.push_back(options);
+      redos.back().laplacian_iterations = sweeps;
+    }
+  int64_t best_optimised = stats.optimised_nodes;
+  bool redone = false;
+  for (const SmoothOptions& redo : redos) {
+    const bool other_sweeps = redo.laplacian_iterations != options.laplacian_iterations;
+    if (best_worst >= cube(options.redo_below) || (other_sweeps && best_worst > 0)) break;
+    if (progress && !progress("smooth", 0)) break;
+    if (!redone) save(best, best_constraints);
+    redone = true;
+    restore(start, start_constraints);
+    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+    stats.optimised_nodes = 0;
+    run_steps(smoother, unions, redo, progress, stats);
+    ++stats.passes;
+    if (smoother.worst_quality() >= best_worst) {
+      best_worst = smoother.worst_quality();
+      best_optimised = stats.optimised_nodes;
+      save(best, best_constraints);
+    }
+  }
+  if (redone) restore(best, best_constraints);
+  stats.optimised_nodes = best_optimised;
   return stats;
 }
 

@@ -31,6 +31,7 @@ struct SmoothOptions {
   double over_relaxation = 1.5;       // factor on the Newton step
   bool lengthen_newton_steps = true;  // a Newton step taken in full grows while the energy falls
   double redo_below = 0.5;  // ... and a result with a hex below this is redone with plain steps
+  bool retry_other_sweeps = true;     // ... and one that both leave tangled with other sweep counts
   double reprojection_floor = 0.3;    // a node moved onto its surface may lower a hex to this
   double target_quality = 0.8;        // the compass search optimises nodes of hexes below this
   int32_t edge_passes = 3;            // passes of joint moves of the two nodes of an edge
@@ -42,19 +43,25 @@ struct SmoothOptions {
 struct SmoothStats {
   int64_t band_nodes = 0;
   int64_t optimised_nodes = 0;
-  int64_t passes = 0;  // 2 where the first was redone with plain steps
+  int64_t passes = 0;  // how many smoothings from the fitted mesh were run (see smooth_mesh)
 };
 
 // `constraints` change where a node that slid inside another cutter of its union is put on
 // the union's boundary (`unions`). Lengthened Newton steps are faster and better on average,
 // but the smoother's path is sensitive to small changes: at a fragile spot (a sharp fold of a
 // cutter within a cell) either path can end in a poor optimum or a tangle that the later
-// searches cannot undo (the elephant at 160 cells), so a result with a hex below
-// `redo_below` (or an inverted one) is redone from the start with plain steps, and the
-// better of the two is kept (by the worst hex).
+// searches cannot undo, so a result with a hex below `redo_below` (or an inverted one) is
+// redone from the start with plain steps, and where both leave an inverted or degenerate hex
+// (and `retry_other_sweeps`), with each of other_sweep_counts() in turn (until one leaves none
+// below `redo_below`): the elephant at 160 cells is left tangled by 20 sweeps either way, not by
+// 10, 15 or 30. The best result by the worst hex is kept.
 SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                         const ProjectionSurfaces& projection, const UnionBoundary& unions,
                         const Box& box, const SmoothOptions& options, const ProgressFn& progress);
+
+// The Laplacian sweep counts to try where `sweeps` left a tangle: 1.5 times as many, then half
+// (those of at least 1).
+std::vector<int32_t> other_sweep_counts(int32_t sweeps);
 
 // Moves each of `nodes` towards the nearest point of its constraint, in rounds of steps, as far
 // as the hexes around it stay above the reprojection floor (or their quality, if lower): nodes

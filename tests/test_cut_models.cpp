@@ -263,11 +263,12 @@ TEST_CASE("cut models: the nodes of hexes left invalid let go of the surface") {
   // Both sides of the two cylinders in a block off their axes at 27 cells: a hex where a
   // boundary quad straddles the curve where they meet stays flat with its nodes held on the
   // surfaces (in their own bounding box at 19 cells too, until the cell labels took the exact
-  // side of centres near the surface). Let go, smoothed and brought back as far as the hexes
-  // allow:
+  // side of centres near the surface), smoothed from the fitted mesh with 20 sweeps both ways
+  // and with 30 and 10. Let go, smoothed once more and brought back as far as the hexes allow:
   const CutResult r =
       two_cylinders_cut(Box{Vec3(-0.52, -0.56, -0.45), Vec3(0.48, 0.44, 0.55)}, 27, Keep::kAll);
   CHECK(r.check.valid());
+  CHECK(r.stats.smoothing_passes == 5);
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
   CHECK(r.stats.released_nodes > 0);
   CHECK(r.stats.released_nodes <= 8);  // the nodes of the flat hex's neighbourhood only
