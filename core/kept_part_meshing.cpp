@@ -109,9 +109,10 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   if (in.options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = in.options.smooth_iterations;
-    // Other sweep counts only for the kept side's first smoothing: they mended none of the
-    // tangles left with both sides meshed (the elephant's thin parts at 45 to 81 cells, -0.39
-    // at 51) or after the surfaces let go, and doubled the time of those cuts.
+    // Other sweep counts only for the kept side's first smoothing: with both sides meshed or
+    // after the surfaces let go they mended no tangle (the elephant at 42 to 120 cells: every
+    // minimum the same but at 54 cells, 0.238 -> 0.212) and doubled the time of those cuts (51
+    // cells: 28 -> 52 s).
     smooth.retry_other_sweeps = mesh_keep == in.options.keep;
     const SmoothStats s = smooth_mesh(part.fitted.mesh, part.fitted.constraints, in.projection,
                                       in.unions, in.grid.box, smooth, in.report);
