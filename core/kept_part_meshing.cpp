@@ -7,6 +7,7 @@
 #include "core/constraint_release.h"
 #include "core/mesh_smooth.h"
 #include "core/quality_metrics.h"
+#include "core/tri_surface_components.h"
 
 namespace hexcut {
 namespace {
@@ -73,6 +74,21 @@ double grade(const HexMesh& mesh) {
     worst = std::min(worst, q.scaled_jacobian);
   }
   return worst;
+}
+
+// `in` with other options and the projection they call for.
+MeshingInputs inputs_with(const MeshingInputs& in, const CutOptions& options,
+                          const UnionBoundary& unions, const ProjectionSurfaces& projection) {
+  return {in.grid, in.sides,  in.cutters,   unions,  projection,
+          options, in.report, in.cancelled, in.clock};
+}
+
+// A grade for people.
+std::string worst_text(double grade) {
+  if (grade < 0) return "INVALID";
+  char text[40];
+  std::snprintf(text, sizeof text, "worst scaled Jacobian %.3f", grade);
+  return text;
 }
 
 // The grid's cells labelled, fitted to the cutters and smoothed as `mesh_keep` (the side kept,
@@ -158,12 +174,6 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
   constexpr double kMeshAgainBelow = 0.2;
   if (!kept.had_bad_hexes) return true;
   double best = grade(kept.fitted.mesh);
-  auto worst_text = [](double g) {
-    if (g < 0) return std::string("INVALID");
-    char text[40];
-    std::snprintf(text, sizeof text, "worst scaled Jacobian %.3f", g);
-    return std::string(text);
-  };
   const int32_t sweeps_given = in.options.smooth_iterations;
   std::string note = "smoothing with " + std::to_string(sweeps_given) +
                      " Laplacian sweeps left inverted or flat hexes (in the end " +
@@ -173,8 +183,7 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     if (best >= kMeshAgainBelow) continue;
     CutOptions options = in.options;
     options.smooth_iterations = sweeps;
-    const MeshingInputs inputs{in.grid, in.sides,  in.cutters,   in.unions, in.projection,
-                               options, in.report, in.cancelled, in.clock};
+    const MeshingInputs inputs = inputs_with(in, options, in.unions, in.projection);
     std::vector<GridField> fields = classify();
     in.clock.end("classify");
     KeptPart part = mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
@@ -190,6 +199,40 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     }
   }
   if (again) kept.warnings.push_back(note);
+  return true;
+}
+
+bool mesh_with_creases_if_invalid(const MeshingInputs& in, const std::vector<TriSurface>& surfaces,
+                                  const std::function<std::vector<GridField>()>& classify,
+                                  const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
+  if (!kept.had_bad_hexes || in.options.crease_degrees < 180 || in.options.smooth_iterations == 0)
+    return true;
+  const bool sharp = std::any_of(surfaces.begin(), surfaces.end(), [&](const TriSurface& s) {
+    return has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kConvex) ||
+           has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kConcave);
+  });
+  if (!sharp || grade(kept.fitted.mesh) >= 0) return true;
+  CutOptions options = in.options;
+  options.crease_degrees = kFallbackCreaseDegrees;
+  const ProjectionSurfaces projection(surfaces, options.crease_degrees);
+  const UnionBoundary unions(in.sides, in.cutters, projection, in.unions.tolerance());
+  const MeshingInputs inputs = inputs_with(in, options, unions, projection);
+  std::vector<GridField> fields = classify();
+  in.clock.end("classify");
+  KeptPart part = mesh_best_way(inputs, false, fields, so_far, meshings);
+  if (in.cancelled) return false;
+  const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+  char tried[120];
+  std::snprintf(tried, sizeof tried,
+                "without crease capture the mesh stayed INVALID; meshed again with crease "
+                "capture at %g degrees: ",
+                kFallbackCreaseDegrees);
+  if (g < 0) {
+    kept.warnings.push_back(tried + worst_text(g) + " too");
+    return true;
+  }
+  part.warnings.push_back(tried + worst_text(g) + ", kept");
+  kept = std::move(part);
   return true;
 }
 

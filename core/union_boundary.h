@@ -22,6 +22,8 @@ class UnionBoundary {
   UnionBoundary(const std::vector<SideField>& sides, const std::vector<SurfaceQuery>& cutters,
                 const ProjectionSurfaces& projection, double tolerance);
 
+  double tolerance() const { return tolerance_; }
+
   // A closed cutter of the same union as one of the surfaces of `c` that strictly contains p;
   // -1 when there is none.
   int32_t cutter_containing(const Vec3& p, const NodeConstraint& c) const;

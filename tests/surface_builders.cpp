@@ -71,6 +71,15 @@ TriSurface axis_box(const Vec3& lo, const Vec3& hi) {
   return s;
 }
 
+TriSurface turned_cube(double half) {
+  TriSurface cube = axis_box(Vec3::Constant(-half), Vec3::Constant(half));
+  Eigen::Matrix3d about_z, about_x;
+  about_z << 0.8, -0.6, 0, 0.6, 0.8, 0, 0, 0, 1;
+  about_x << 1, 0, 0, 0, 12.0 / 13, -5.0 / 13, 0, 5.0 / 13, 12.0 / 13;
+  for (Vec3& v : cube.vertices) v = about_z * (about_x * v);
+  return cube;
+}
+
 TriSurface merged(const TriSurface& a, const TriSurface& b) {
   TriSurface s = a;
   const int32_t offset = static_cast<int32_t>(a.vertices.size());

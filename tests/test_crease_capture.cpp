@@ -103,15 +103,42 @@ TEST_CASE("crease capture: an L-shaped block keeps its concave edge") {
 }
 
 TEST_CASE("crease capture: a cube turned off the grid axes stays valid") {
-  // Rotations by Pythagorean angles (cosines 4/5 and 12/13): no libm in the input.
-  TriSurface cube = test::axis_box(Vec3::Constant(-0.3), Vec3::Constant(0.3));
-  Eigen::Matrix3d about_z, about_x;
-  about_z << 0.8, -0.6, 0, 0.6, 0.8, 0, 0, 0, 1;
-  about_x << 1, 0, 0, 0, 12.0 / 13, -5.0 / 13, 0, 5.0 / 13, 12.0 / 13;
-  for (Vec3& v : cube.vertices) v = about_z * (about_x * v);
-  const CutResult result = cut_inside(cube, -0.55);
+  const CutResult result = cut_inside(test::turned_cube(0.3), -0.55);
   // Where the edges cross the grid diagonally the fit cannot hold every crease node with valid
   // hexes; those let go (the edge is rounded there), and the mesh is valid.
   CHECK(result.check.valid());
   CHECK(mesh_volume(result.mesh) == Approx(0.216).epsilon(0.01));
+}
+
+TEST_CASE("crease capture: a turned cube that is INVALID without it is meshed with it") {
+  // A cube of side 0.4 turned by arbitrary angles, its corners as a binary STL holds them
+  // (floats), inside at 14 cells in the paper's block: without crease capture the nodes near
+  // one corner project onto it from three sides, and every way of meshing it (20, 30 and 10
+  // Laplacian sweeps, then letting the nodes there go of the surface) leaves a flat hex.
+  TriSurface cube;
+  cube.name = "turned_cube";
+  const float corners[8][3] = {
+      {-0.0856044218f, -0.112581052f, 0.316223651f}, {-0.0643944517f, 0.271239817f, 0.205626667f},
+      {-0.261700273f, 0.185009181f, -0.131470799f},  {-0.282910258f, -0.198811665f, -0.0208738148f},
+      {0.261700273f, -0.185009181f, 0.131470799f},   {0.0643944517f, -0.271239817f, -0.205626667f},
+      {0.0856044218f, 0.112581052f, -0.316223651f},  {0.282910258f, 0.198811665f, 0.0208738148f}};
+  for (const auto& c : corners) cube.vertices.emplace_back(c[0], c[1], c[2]);
+  cube.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}, {0, 3, 5}, {0, 5, 4},
+                    {2, 1, 7}, {2, 7, 6}, {3, 2, 6}, {3, 6, 5}, {0, 4, 7}, {0, 7, 1}};
+  cube.closed = true;
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 14;
+  options.keep = Keep::kInside;
+  auto result = cut({cube}, options);
+  REQUIRE(result.ok());
+  CHECK(result->check.valid());
+  // The three ways without, then the one with crease capture.
+  CHECK(result->stats.meshings == 4);
+  REQUIRE(result->warnings.size() == 1);
+  CHECK(result->warnings[0].find("without crease capture the mesh stayed INVALID; meshed again "
+                                 "with crease capture at 35 degrees: worst scaled Jacobian 0.") ==
+        0);
+  // 1.3 % short, the cube 5.6 cells across.
+  CHECK(mesh_volume(result->mesh) == Approx(0.064).epsilon(0.02));
 }

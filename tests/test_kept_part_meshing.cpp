@@ -6,65 +6,148 @@
 #include "core/cutter_io.h"
 #include "core/kept_part_meshing.h"
 #include "core/mesh_check.h"
+#include "core/mesh_volume.h"
 #include "core/surface_query.h"
+#include "surface_builders.h"
 
 using namespace hexcut;
+using Approx = Catch::Detail::Approx;
 
-TEST_CASE("kept part: a part left with an inverted hex is meshed again with more sweeps") {
-  // The two cylinders in the paper's block at 19 cells, both sides kept, were such a part (20
-  // Laplacian sweeps left flat hexes at a notch that the cell labels cut along the curve where
-  // they meet) until the labels of unions were mended; no cut of the shared models leaves one
-  // now. So a well meshed part gets an inverted hex by hand, as the smoother left those.
-  auto set = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/two_cylinders.glb");
-  REQUIRE(set.ok());
-  const std::vector<TriSurface>& cutters = set->surfaces;
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 19;
-  options.keep = Keep::kAll;
-  const GridSpec grid = grid_spec_from_cells(*options.box, options.cells).value();
-  std::vector<SurfaceQuery> queries;
-  for (const TriSurface& c : cutters) queries.emplace_back(c);
-  auto classify = [&] {
+namespace {
+
+// What the meshings of a cut work from, as cut() sets it up for closed cutters (one union).
+struct Meshing {
+  Meshing(std::vector<TriSurface> surfaces, const CutOptions& cut_options)
+      : cutters(std::move(surfaces)),
+        options(cut_options),
+        grid(grid_spec_from_cells(*options.box, options.cells).value()),
+        queries(cutters.begin(), cutters.end()),
+        sides{SideField{union_of_all(cutters)}},
+        projection(cutters, options.crease_degrees),
+        unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff()) {}
+
+  static std::vector<int32_t> union_of_all(const std::vector<TriSurface>& cutters) {
+    std::vector<int32_t> all(cutters.size());
+    for (size_t c = 0; c < cutters.size(); ++c) all[c] = static_cast<int32_t>(c);
+    return all;
+  }
+  std::vector<GridField> classify() const {
     std::vector<GridField> fields;
     for (const SurfaceQuery& q : queries)
       fields.push_back(compute_grid_field(grid, q, 1.05 * grid.spacing().norm()));
     return fields;
-  };
-  const std::vector<SideField> sides = {{{0, 1}}};
-  const ProjectionSurfaces projection(cutters, options.crease_degrees);
-  const UnionBoundary unions(sides, queries, projection, 1e-6 * grid.spacing().minCoeff());
+  }
+  // The first way, as mesh_best_way meshes it without the other.
+  KeptPart mesh() {
+    std::vector<GridField> fields = classify();
+    return mesh_best_way(in, false, fields, so_far, meshings);
+  }
+
+  const std::vector<TriSurface> cutters;
+  const CutOptions options;
+  const GridSpec grid;
+  const std::vector<SurfaceQuery> queries;
+  const std::vector<SideField> sides;
+  const ProjectionSurfaces projection;
+  const UnionBoundary unions;
   std::vector<StageTiming> timings;
-  StageClock clock(timings);
+  StageClock clock{timings};
   const bool cancelled = false;
   const ProgressFn report = [](const std::string&, double) { return true; };
   const MeshingInputs in{grid,    sides,  queries,   unions, projection,
                          options, report, cancelled, clock};
+  const std::function<std::vector<GridField>()> classify_again = [this] { return classify(); };
   const CutResult so_far;
-  std::vector<GridField> fields = classify();
   int64_t meshings = 0;
-  KeptPart kept = mesh_best_way(in, false, fields, so_far, meshings);
-  REQUIRE(meshings == 1);
-  REQUIRE(check_mesh(kept.fitted.mesh).valid());
-  REQUIRE_FALSE(kept.had_bad_hexes);
-  // Untouched, a part without bad hexes is left as it is.
-  REQUIRE(mesh_again_if_poor(in, false, classify, so_far, kept, meshings));
-  CHECK(meshings == 1);
+};
 
-  // Corner 0 of hex 0 mirrored through corner 6: hex 0 is inverted.
+// Corner 0 of hex 0 mirrored through corner 6: hex 0 is inverted, as the smoother left such
+// parts (no cut of the shared models leaves one now).
+void invert_first_hex(KeptPart& kept) {
   HexMesh& mesh = kept.fitted.mesh;
   const int32_t* corner = mesh.hex(0);
   mesh.set_node(corner[0], 2 * mesh.node(corner[6]) - mesh.node(corner[0]));
   REQUIRE_FALSE(check_mesh(mesh).valid());
   kept.had_bad_hexes = true;
-  REQUIRE(mesh_again_if_poor(in, false, classify, so_far, kept, meshings));
+}
+
+bool has_warning_starting(const KeptPart& kept, const std::string& start, const std::string& end) {
+  return std::any_of(kept.warnings.begin(), kept.warnings.end(), [&](const std::string& w) {
+    return w.find(start) == 0 && w.size() >= end.size() &&
+           w.compare(w.size() - end.size(), end.size(), end) == 0;
+  });
+}
+
+CutOptions block_options(double lo, double side, int64_t cells, Keep keep) {
+  CutOptions options;
+  options.box = Box{Vec3::Constant(lo), Vec3::Constant(lo + side)};
+  options.cells = cells;
+  options.keep = keep;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("kept part: a part left with an inverted hex is meshed again with more sweeps") {
+  // The two cylinders in the paper's block at 19 cells, both sides kept, were such a part (20
+  // Laplacian sweeps left flat hexes at a notch that the cell labels cut along the curve where
+  // they meet) until the labels of unions were mended.
+  auto set = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/two_cylinders.glb");
+  REQUIRE(set.ok());
+  Meshing m(set->surfaces, block_options(-0.5, 1, 19, Keep::kAll));
+  KeptPart kept = m.mesh();
+  REQUIRE(m.meshings == 1);
+  REQUIRE(check_mesh(kept.fitted.mesh).valid());
+  REQUIRE_FALSE(kept.had_bad_hexes);
+  // Untouched, a part without bad hexes is left as it is.
+  REQUIRE(mesh_again_if_poor(m.in, false, m.classify_again, m.so_far, kept, m.meshings));
+  CHECK(m.meshings == 1);
+
+  invert_first_hex(kept);
+  REQUIRE(mesh_again_if_poor(m.in, false, m.classify_again, m.so_far, kept, m.meshings));
   // Meshed again with 30 sweeps, which is valid: the one with 10 is not tried.
-  CHECK(meshings == 2);
+  CHECK(m.meshings == 2);
   CHECK(check_mesh(kept.fitted.mesh).valid());
-  CHECK(std::any_of(kept.warnings.begin(), kept.warnings.end(), [](const std::string& w) {
-    return w.find(
-               "smoothing with 20 Laplacian sweeps left inverted or flat hexes (in the end "
-               "INVALID); meshed again with 30: worst scaled Jacobian 0.") == 0 &&
-           w.find(", kept") != std::string::npos;
-  }));
+  CHECK(has_warning_starting(kept,
+                             "smoothing with 20 Laplacian sweeps left inverted or flat hexes (in "
+                             "the end INVALID); meshed again with 30: worst scaled Jacobian 0.",
+                             ", kept"));
+}
+
+TEST_CASE("kept part: a part left invalid is meshed again with crease capture at sharp edges") {
+  // A turned cube inside: without crease capture its edges and corners are rounded off, the
+  // volume short.
+  Meshing m({test::turned_cube(0.3)}, block_options(-0.55, 1.1, 17, Keep::kInside));
+  KeptPart kept = m.mesh();
+  REQUIRE(check_mesh(kept.fitted.mesh).valid());
+  const double rounded = mesh_volume(kept.fitted.mesh);
+  CHECK(rounded < 0.216 * 0.97);
+  // A valid part is left as it is.
+  REQUIRE(
+      mesh_with_creases_if_invalid(m.in, m.cutters, m.classify_again, m.so_far, kept, m.meshings));
+  CHECK(m.meshings == 1);
+  CHECK(mesh_volume(kept.fitted.mesh) == rounded);
+
+  invert_first_hex(kept);
+  REQUIRE(
+      mesh_with_creases_if_invalid(m.in, m.cutters, m.classify_again, m.so_far, kept, m.meshings));
+  CHECK(m.meshings == 2);
+  CHECK(check_mesh(kept.fitted.mesh).valid());
+  // With its edges and corners: the volume within 1 %.
+  CHECK(mesh_volume(kept.fitted.mesh) == Approx(0.216).epsilon(0.01));
+  CHECK(has_warning_starting(kept,
+                             "without crease capture the mesh stayed INVALID; meshed again with "
+                             "crease capture at 35 degrees: worst scaled Jacobian 0.",
+                             ", kept"));
+}
+
+TEST_CASE("kept part: a part without sharp edges is not meshed with crease capture") {
+  Meshing m({test::icosphere(Vec3::Zero(), 0.35, 3)}, block_options(-0.5, 1, 16, Keep::kInside));
+  KeptPart kept = m.mesh();
+  invert_first_hex(kept);
+  REQUIRE(
+      mesh_with_creases_if_invalid(m.in, m.cutters, m.classify_again, m.so_far, kept, m.meshings));
+  CHECK(m.meshings == 1);
+  CHECK_FALSE(check_mesh(kept.fitted.mesh).valid());
+  CHECK(kept.warnings.empty());
 }
