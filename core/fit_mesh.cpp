@@ -26,11 +26,17 @@ constexpr double kMinCornerGap = 0.05;
 // Rounds of halving a node's move before it goes back to its grid position.
 constexpr int kRetreatHalvings = 6;
 
+// Flat only to round-off: the snaps put nodes exactly on the cutters' planes, and the smoother
+// opens the nearly flat cells that leaves (halving those snaps too, with the check's kFlatFrame,
+// moved the minimum of 607 of 1062 cuts of turned cubes by more than 0.005, 308 of them down,
+// and made one INVALID).
+constexpr double kSnapFlatFrame = 1e-12;
+
 bool cell_acceptable(const HexCorners& corners, double min_gap) {
   for (int a = 0; a < 8; ++a)
     for (int b = a + 1; b < 8; ++b)
       if ((corners[a] - corners[b]).squaredNorm() < min_gap * min_gap) return false;
-  return !hex_validity(corners).degenerate;
+  return !hex_validity(corners, kSnapFlatFrame).degenerate;
 }
 
 // kHexFaces index of the +axis and -axis faces of a grid cell.
@@ -352,7 +358,8 @@ class Fitter {
       // move back out of the cell to untangle it.
       std::vector<bool> was_inverted;
       if (projection_.holds_crease(constraints[n]))
-        for (int32_t c : cells) was_inverted.push_back(hex_validity(mesh.corners(c)).inverted);
+        for (int32_t c : cells)
+          was_inverted.push_back(hex_validity(mesh.corners(c), kSnapFlatFrame).inverted);
       double way = 1;
       for (int halving = 0; halving <= kRetreatHalvings; ++halving, way /= 2) {
         mesh.set_node(n, start + way * (target[m] - start));
@@ -360,7 +367,8 @@ class Fitter {
         for (size_t i = 0; i < cells.size(); ++i) {
           const HexCorners corners = mesh.corners(cells[i]);
           acceptable = acceptable && cell_acceptable(corners, min_gap) &&
-                       (was_inverted.empty() || was_inverted[i] || !hex_validity(corners).inverted);
+                       (was_inverted.empty() || was_inverted[i] ||
+                        !hex_validity(corners, kSnapFlatFrame).inverted);
         }
         if (acceptable) break;
         mesh.set_node(n, start);

@@ -91,9 +91,11 @@ void check_hexes(const HexMesh& mesh, const std::vector<HexValidity>& validity, 
          std::move(out_of_range));
   report(r, "repeated_node_in_hex", Severity::kError, "hexes using a node id twice",
          std::move(repeated));
-  report(r, "degenerate_hex", Severity::kError,
-         "degenerate hexes (a zero-length edge, a flat corner or a non-finite corner)",
-         std::move(degenerate));
+  report(
+      r, "degenerate_hex", Severity::kError,
+      "degenerate hexes (a zero-length edge, a flat corner (scaled Jacobian within 1e-6 of 0) or a "
+      "non-finite corner)",
+      std::move(degenerate));
   report(r, "inverted_hex", Severity::kError,
          "inverted hexes (a corner or the centre Jacobian is <= 0)", std::move(inverted));
 }

@@ -10,9 +10,7 @@ namespace hexcut {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A frame whose |α|/(|a||b||c|) is below this is flat; an edge shorter than this times the
-// longest edge has collapsed. Both are far above the round-off of a unit-scale determinant.
-constexpr double kFlatFrame = 1e-12;
+// An edge shorter than this times the longest edge has collapsed (far above round-off).
 constexpr double kCollapsedEdge = 1e-12;
 
 }  // namespace
@@ -102,7 +100,7 @@ double min_corner_shape(const double (&alpha2)[8], const double (&frobenius2)[8]
 // The frames of one hex. kAllMetrics = false evaluates only what decides degenerate and
 // inverted (no shape, condition, skew or edge ratio).
 template <bool kAllMetrics>
-HexQuality evaluate_hex(const HexCorners& p) {
+HexQuality evaluate_hex(const HexCorners& p, double flat_frame) {
   HexQuality q;
   bool degenerate = false;
   for (const Vec3& c : p) degenerate |= !c.allFinite();
@@ -122,7 +120,7 @@ HexQuality evaluate_hex(const HexCorners& p) {
     max_len2 = std::max({max_len2, la2, lb2, lc2});
     const double lengths = std::sqrt(la2 * lb2 * lc2);
     const double sj = lengths > 0 ? alpha / lengths : 0;
-    degenerate |= std::abs(sj) <= kFlatFrame;
+    degenerate |= std::abs(sj) <= flat_frame;
     min_sj = std::min(min_sj, sj);
     min_alpha = std::min(min_alpha, alpha);
     if constexpr (kAllMetrics) {
@@ -147,7 +145,7 @@ HexQuality evaluate_hex(const HexCorners& p) {
   degenerate |= !(std::min({n1, n2, n3}) > kCollapsedEdge * max_axis);
   if (!degenerate) {
     const double sj_centre = alpha8 / (n1 * n2 * n3);
-    degenerate |= std::abs(sj_centre) <= kFlatFrame;
+    degenerate |= std::abs(sj_centre) <= flat_frame;
     min_sj = std::min(min_sj, sj_centre);
   }
 
@@ -177,10 +175,10 @@ HexQuality evaluate_hex(const HexCorners& p) {
 
 }  // namespace
 
-HexQuality hex_quality(const HexCorners& p) { return evaluate_hex<true>(p); }
+HexQuality hex_quality(const HexCorners& p) { return evaluate_hex<true>(p, kFlatFrame); }
 
-HexValidity hex_validity(const HexCorners& p) {
-  const HexQuality q = evaluate_hex<false>(p);
+HexValidity hex_validity(const HexCorners& p, double flat_frame) {
+  const HexQuality q = evaluate_hex<false>(p, flat_frame);
   return {q.degenerate, q.inverted()};
 }
 

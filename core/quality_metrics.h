@@ -58,6 +58,14 @@ struct HexQuality {
   double value(Metric metric) const;
 };
 
+// A hex with a frame whose |α|/(|a||b||c|) is at most this is degenerate (flat): its edges
+// are coplanar within a millionth of a radian. Not the round-off of the determinant (1e-16) but
+// that of the nodes' constraints: the fit and the smoother put a node on the straight line
+// where two planar faces meet to within 1e-12 of the box, so a quad with three nodes on it has
+// a corner of scaled Jacobian 1e-12 to 1e-8, which a bound of 1e-12 passed as valid (two
+// cubes' union, inside at 17 cells: min 3e-12).
+inline constexpr double kFlatFrame = 1e-6;
+
 HexQuality hex_quality(const HexCorners& corners);
 
 // What decides a hex's validity, exactly as hex_quality decides it, without the other metrics
@@ -66,7 +74,9 @@ struct HexValidity {
   bool degenerate = false;
   bool inverted = false;  // HexQuality::inverted()
 };
-HexValidity hex_validity(const HexCorners& corners);
+// `flat_frame`: another bound for flat frames (the fit's, which leaves nearly flat cells to the
+// smoother).
+HexValidity hex_validity(const HexCorners& corners, double flat_frame = kFlatFrame);
 
 double hex_metric(Metric metric, const HexCorners& corners);
 

@@ -112,23 +112,24 @@ TEST_CASE("crease capture: a cube turned off the grid axes stays valid") {
 
 TEST_CASE("crease capture: a turned cube that is INVALID without it is meshed with it") {
   // A cube of side 0.4 turned by arbitrary angles, its corners as a binary STL holds them
-  // (floats), inside at 14 cells in the paper's block: without crease capture the nodes near
-  // one corner project onto it from three sides, and every way of meshing it (20, 30 and 10
-  // Laplacian sweeps, then letting the nodes there go of the surface) leaves a flat hex.
+  // (floats), inside at 15 cells in the paper's block: without crease capture the nodes near a
+  // corner project onto it from three sides, and every way of meshing it (20, 30 and 10
+  // Laplacian sweeps, each then letting the nodes there go of the surface) leaves a flat hex.
+  // (Should a change mend it without crease capture, another such cube is needed here.)
   TriSurface cube;
   cube.name = "turned_cube";
   const float corners[8][3] = {
-      {-0.0856044218f, -0.112581052f, 0.316223651f}, {-0.0643944517f, 0.271239817f, 0.205626667f},
-      {-0.261700273f, 0.185009181f, -0.131470799f},  {-0.282910258f, -0.198811665f, -0.0208738148f},
-      {0.261700273f, -0.185009181f, 0.131470799f},   {0.0643944517f, -0.271239817f, -0.205626667f},
-      {0.0856044218f, 0.112581052f, -0.316223651f},  {0.282910258f, 0.198811665f, 0.0208738148f}};
+      {0.0292927809f, 0.207385376f, 0.275922537f},    {0.307188451f, 0.15991807f, -0.00783942174f},
+      {0.0245708916f, 0.188740999f, -0.289435834f},   {-0.253324807f, 0.23620829f, -0.00567389745f},
+      {-0.0245708916f, -0.188740999f, 0.289435834f},  {-0.307188451f, -0.15991807f, 0.00783942174f},
+      {-0.0292927809f, -0.207385376f, -0.275922537f}, {0.253324807f, -0.23620829f, 0.00567389745f}};
   for (const auto& c : corners) cube.vertices.emplace_back(c[0], c[1], c[2]);
   cube.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}, {0, 3, 5}, {0, 5, 4},
                     {2, 1, 7}, {2, 7, 6}, {3, 2, 6}, {3, 6, 5}, {0, 4, 7}, {0, 7, 1}};
   cube.closed = true;
   CutOptions options;
   options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 14;
+  options.cells = 15;
   options.keep = Keep::kInside;
   auto result = cut({cube}, options);
   REQUIRE(result.ok());
@@ -139,6 +140,6 @@ TEST_CASE("crease capture: a turned cube that is INVALID without it is meshed wi
   CHECK(result->warnings[0].find("without crease capture the mesh stayed INVALID; meshed again "
                                  "with crease capture at 35 degrees: worst scaled Jacobian 0.") ==
         0);
-  // 1.3 % short, the cube 5.6 cells across.
+  // 1.5 % short, the cube 6 cells across.
   CHECK(mesh_volume(result->mesh) == Approx(0.064).epsilon(0.02));
 }

@@ -93,6 +93,25 @@ TEST_CASE("quality: a degenerate hex gets the worst value of each metric") {
   CHECK(hex_volume(flat) == 0);
 }
 
+TEST_CASE("quality: a corner flat to within 1e-6 is degenerate, not a tiny positive value") {
+  // Corner 0 between corners 3 and 1 on a straight line, but for `bend`: a quad with three
+  // nodes on the line where two planar faces meet, as the fit left them. Its frame has scaled
+  // Jacobian `bend` (to first order): 1e-8 is the constraints' round-off, not a hex.
+  auto bent_at_corner_0 = [](double bend) {
+    HexCorners c = unit_cube();
+    c[3] = Vec3(-1, bend, 0);
+    return c;
+  };
+  const HexQuality flat = hex_quality(bent_at_corner_0(1e-8));
+  CHECK(flat.degenerate);
+  CHECK(flat.scaled_jacobian == -1);
+  CHECK(hex_validity(bent_at_corner_0(1e-8)).degenerate);
+  const HexQuality poor = hex_quality(bent_at_corner_0(1e-5));
+  CHECK_FALSE(poor.degenerate);
+  CHECK_FALSE(poor.inverted());
+  CHECK(poor.scaled_jacobian == Approx(1e-5).epsilon(1e-3));
+}
+
 TEST_CASE("quality: scaled and rotated cubes keep scaled Jacobian 1") {
   const Eigen::Matrix3d rotation =
       (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())).toRotationMatrix();
