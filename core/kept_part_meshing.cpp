@@ -208,8 +208,7 @@ bool mesh_with_creases_if_invalid(const MeshingInputs& in, const std::vector<Tri
   if (!kept.had_bad_hexes || in.options.crease_degrees < 180 || in.options.smooth_iterations == 0)
     return true;
   const bool sharp = std::any_of(surfaces.begin(), surfaces.end(), [&](const TriSurface& s) {
-    return has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kConvex) ||
-           has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kConcave);
+    return has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kEither);
   });
   if (!sharp || grade(kept.fitted.mesh) >= 0) return true;
   CutOptions options = in.options;

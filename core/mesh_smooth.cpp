@@ -96,21 +96,9 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       constraints[band[i]] = held[i];
     }
   };
-  std::vector<Vec3> start, best;
-  std::vector<NodeConstraint> start_constraints, best_constraints;
-  double best_worst = 0;
-  {
-    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
-    band = smoother.nodes();
-    stats.band_nodes = static_cast<int64_t>(band.size());
-    stats.passes = 1;
-    save(start, start_constraints);
-    run_steps(smoother, unions, options, progress, stats);
-    best_worst = smoother.worst_quality();
-  }
-  // The redos from the fitted mesh, in turn while the best result has a hex below
-  // `redo_below`: with plain Newton steps, then, while it is still invalid, with other sweep
-  // counts.
+  // The redos from the fitted mesh, run in turn after the first smoothing while the best result
+  // has a hex below `redo_below`: with plain Newton steps, then, while it is still invalid, with
+  // other sweep counts.
   std::vector<SmoothOptions> redos;
   if (options.lengthen_newton_steps) {
     redos.push_back(options);
@@ -121,6 +109,18 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       redos.push_back(options);
       redos.back().laplacian_iterations = sweeps;
     }
+  std::vector<Vec3> start, best;
+  std::vector<NodeConstraint> start_constraints, best_constraints;
+  double best_worst = 0;
+  {
+    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+    band = smoother.nodes();
+    stats.band_nodes = static_cast<int64_t>(band.size());
+    stats.passes = 1;
+    if (!redos.empty()) save(start, start_constraints);
+    run_steps(smoother, unions, options, progress, stats);
+    best_worst = smoother.worst_quality();
+  }
   int64_t best_optimised = stats.optimised_nodes;
   bool redone = false;
   for (const SmoothOptions& redo : redos) {

@@ -175,7 +175,9 @@ bool has_crease_in(const TriSurface& surface, const Box& box, double crease_degr
     for (int32_t v : surface.triangles[b])
       if (v != lo && v != hi) far = v;
     const double height = normal[a].dot(surface.vertices[far] - surface.vertices[lo]);
-    found = bend == CreaseBend::kConvex ? height < 0 : height > 0;
+    found = bend == CreaseBend::kConvex    ? height < 0
+            : bend == CreaseBend::kConcave ? height > 0
+                                           : height != 0;
   });
   return found;
 }

@@ -22,8 +22,9 @@ int32_t crease_patches(const TriSurface& surface, double crease_degrees,
                        std::vector<int32_t>& patch_of_triangle);
 
 // How a crease of a closed, outward-wound surface bends: convex where the solid's edge sticks
-// out (re-entrant seen from outside), concave where it is a notch (re-entrant inside).
-enum class CreaseBend { kConvex, kConcave };
+// out (re-entrant seen from outside), concave where it is a notch (re-entrant inside); kEither
+// for both.
+enum class CreaseBend { kConvex, kConcave, kEither };
 
 // True when the closed, outward-wound `surface` has an edge bending as `bend`, with its midpoint
 // strictly inside `box`, whose dihedral angle (between the normals) exceeds `crease_degrees`.

@@ -57,6 +57,10 @@ TEST_CASE("cut steps: sharp convex and concave edges of a closed surface in a bo
   for (auto& t : inward.triangles) std::swap(t[1], t[2]);
   CHECK_FALSE(has_crease_in(inward, around, 45.0, CreaseBend::kConvex));
   CHECK(has_crease_in(inward, around, 85.0, CreaseBend::kConcave));
+  // Either bend: the cube's edges whichever way it is wound.
+  CHECK(has_crease_in(cube, around, 85.0, CreaseBend::kEither));
+  CHECK(has_crease_in(inward, around, 85.0, CreaseBend::kEither));
+  CHECK_FALSE(has_crease_in(inward, around, 95.0, CreaseBend::kEither));
   // The icosphere's neighbouring faces turn by more than 10 but less than 45 degrees.
   const TriSurface sphere = test::icosphere(Vec3::Zero(), 1.0, 2);
   CHECK_FALSE(has_crease_in(sphere, around, 45.0, CreaseBend::kConvex));
