@@ -7,6 +7,7 @@ add_library(hexcut_core
   gltf_reader.cpp
   stl_reader.cpp
   surface_repair.cpp
+  cavities.cpp
   self_intersection.cpp
   utf8.cpp
   tinygltf_impl.cpp

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "core/cavities.h"
 #include "core/cell_labels.h"
 #include "core/cut_guards.h"
 #include "core/cut_report.h"
@@ -94,7 +95,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   };
 
   if (Status s = check_cut_options(options); !s) return s;
-  // Cutters: one per connected piece; closed pieces form a union, open ones split the block.
+  // Cutters: one per connected piece, with the cavities it holds (see core/cavities.h); closed
+  // pieces form a union, open ones split the block.
   std::vector<TriSurface> cutters;
   std::vector<int32_t> source;  // per piece: its input cutter
   int64_t triangles = 0;
@@ -108,6 +110,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     }
   }
   if (cutters.empty()) return Status::error("cut: no cutting surfaces given");
+  merge_cavities(cutters, source, result.warnings);
   if (cutters.size() > 127) return Status::error("cut: more than 127 cutting surfaces");
   std::vector<SideField> sides;
   SideField closed_union;

@@ -55,18 +55,30 @@ std::optional<Vec3> segment_point_in_box(const Vec3& a, const Vec3& b, const Box
   return a + (t0 + t1) / 2 * d;
 }
 
-// The index in `whole` of a triangle of its component `piece`: components copy the corners
-// exactly, in order.
-int32_t triangle_in(const TriSurface& whole, const TriSurface& piece, int32_t triangle) {
-  if (whole.triangles.size() == piece.triangles.size()) return triangle;
+// Where a triangle of piece p is in the cutters as given: its input (the piece's own, or the
+// one of a cavity merged into it) and its index there. Pieces copy the corners exactly, in
+// order.
+struct InputTriangle {
+  int32_t input;
+  int32_t triangle;
+};
+
+InputTriangle triangle_in(const CutterPieces& cutters, size_t p, int32_t triangle) {
+  const TriSurface& piece = cutters.pieces[p];
+  const int32_t own = cutters.source[p];
+  if (cutters.inputs[own].triangles.size() == piece.triangles.size()) return {own, triangle};
   const auto& t = piece.triangles[triangle];
-  for (size_t w = 0; w < whole.triangles.size(); ++w) {
-    const auto& u = whole.triangles[w];
-    bool same = true;
-    for (int k = 0; k < 3; ++k) same &= whole.vertices[u[k]] == piece.vertices[t[k]];
-    if (same) return static_cast<int32_t>(w);
+  for (int32_t i = 0; i < static_cast<int32_t>(cutters.inputs.size()); ++i) {
+    const int32_t input = i == 0 ? own : (i == own ? 0 : i);  // the piece's own input first
+    const TriSurface& whole = cutters.inputs[input];
+    for (size_t w = 0; w < whole.triangles.size(); ++w) {
+      const auto& u = whole.triangles[w];
+      bool same = true;
+      for (int k = 0; k < 3; ++k) same &= whole.vertices[u[k]] == piece.vertices[t[k]];
+      if (same) return {input, static_cast<int32_t>(w)};
+    }
   }
-  return triangle;  // unreachable for a true component
+  return {own, triangle};  // unreachable for a true component
 }
 
 Vec3 centroid(const TriSurface& s, int32_t triangle) {
@@ -96,23 +108,26 @@ Status check_cut_options(const CutOptions& options) {
 
 Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
                               std::vector<std::string>& warnings) {
-  std::vector<uint8_t> meets(cutters.inputs.size(), 0), holds_box(cutters.inputs.size(), 0);
+  const size_t inputs = cutters.inputs.size();
+  std::vector<uint8_t> has_piece(inputs, 0), meets(inputs, 0), holds_box(inputs, 0);
   const Vec3 centre = (box.lo + box.hi) / 2;
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
     const TriSurface& piece = cutters.pieces[p];
+    has_piece[cutters.source[p]] = 1;
     if (surface_meets_box(piece, box)) {
       meets[cutters.source[p]] = 1;
-    } else if (piece.closed && SurfaceQuery(piece).winding_number(centre) > 0.5) {
+    } else if (piece.closed && winding_number(piece, centre) > 0.5) {
       holds_box[cutters.source[p]] = 1;
     }
   }
+  // An input without pieces bounds cavities of another's, which meets the box for it.
   std::vector<std::string> missing;
-  for (size_t i = 0; i < cutters.inputs.size(); ++i)
-    if (!meets[i])
+  for (size_t i = 0; i < inputs; ++i)
+    if (has_piece[i] && !meets[i])
       missing.push_back("cutter '" + cutters.inputs[i].name + "' does not intersect the box (" +
                         (holds_box[i] ? "the box lies inside it" : "it lies entirely outside") +
                         ")");
-  if (missing.size() == cutters.inputs.size()) {
+  if (missing.size() == static_cast<size_t>(std::count(has_piece.begin(), has_piece.end(), 1))) {
     std::string message = "cut: no cutter meets the box " + point_text(box.lo) + ".." +
                           point_text(box.hi) + ", so nothing would be cut";
     for (const std::string& m : missing) message += "; " + m;
@@ -202,10 +217,17 @@ Status check_self_intersections(const CutterPieces& cutters, Keep keep,
       continue;
     }
     const auto [a, b] = found.first[0];
-    const std::string where = cutter + " is self-intersecting: its triangles " +
-                              std::to_string(triangle_in(input, piece, a)) + " and " +
-                              std::to_string(triangle_in(input, piece, b)) + " cross near " +
-                              point_text(centroid(piece, a)) + " (" +
+    const InputTriangle ta = triangle_in(cutters, p, a), tb = triangle_in(cutters, p, b);
+    const auto name = [&](const InputTriangle& t) { return cutters.inputs[t.input].name; };
+    const std::string pair =
+        ta.input == tb.input
+            ? "cutter '" + name(ta) + "' is self-intersecting: its triangles " +
+                  std::to_string(ta.triangle) + " and " + std::to_string(tb.triangle)
+            : "cutters '" + name(ta) + "' and '" + name(tb) +
+                  "' (walls of one hollow solid) intersect: triangle " +
+                  std::to_string(ta.triangle) + " of the first and triangle " +
+                  std::to_string(tb.triangle) + " of the second";
+    const std::string where = pair + " cross near " + point_text(centroid(piece, a)) + " (" +
                               (found.complete ? "" : "at least ") + std::to_string(found.pairs) +
                               (found.pairs == 1 ? " pair" : " pairs") + " in all)";
     if (!piece.closed) {

@@ -17,7 +17,8 @@
 namespace hexcut {
 
 // The cutters as given and the pieces the pipeline cuts with (their connected components):
-// pieces[i] is a component of inputs[source[i]].
+// pieces[i] is a component of inputs[source[i]], with the cavities it holds (core/cavities.h),
+// which may be all of another input.
 struct CutterPieces {
   const std::vector<TriSurface>& inputs;
   const std::vector<TriSurface>& pieces;

@@ -102,12 +102,14 @@ Result<CutterSet> load(std::string_view bytes, const std::string& source,
   Result<Loaded> loaded = load_by_format(bytes, file_name, read_external);
   if (!loaded) return Status::error(prefix + loaded.message());
 
+  orient_closed_surfaces(loaded->surfaces);
   CutterSet set;
   set.source = valid_utf8(source);
   for (const std::string& w : loaded->warnings) set.warnings.push_back(prefix + w);
   for (CheckedSurface& s : loaded->surfaces) {
     SurfaceReport& r = s.report;
     r.name = s.surface.name = valid_utf8(r.name);
+    r.cavity_of = valid_utf8(r.cavity_of);
     const std::string part = prefix + "part '" + r.name + "': ";
     if (r.degenerate_dropped > 0) {
       set.warnings.push_back(part + std::to_string(r.degenerate_dropped) +
@@ -133,6 +135,10 @@ Result<CutterSet> load(std::string_view bytes, const std::string& source,
       std::snprintf(volume, sizeof volume, "%.7g", -r.signed_volume);
       set.warnings.push_back(part + "closed surface wound inward (signed volume " + volume +
                              "); flipped to outward");
+    }
+    if (!r.cavity_of.empty()) {
+      set.warnings.push_back(part + "closed surface wound inward inside part '" + r.cavity_of +
+                             "': a cavity of it");
     }
     set.surfaces.push_back(std::move(s.surface));
     set.reports.push_back(r);

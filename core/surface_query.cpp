@@ -210,11 +210,11 @@ SurfacePoint SurfaceQuery::closest(const Vec3& p) const {
   return closest_on_triangle(p, best_tri);
 }
 
-double SurfaceQuery::winding_number(const Vec3& p) const {
+double winding_number(const TriSurface& surface, const Vec3& p) {
   // Van Oosterom & Strackee's solid angle of each triangle.
-  const auto& verts = surface_->vertices;
+  const auto& verts = surface.vertices;
   double total = 0;
-  for (const auto& tri : surface_->triangles) {
+  for (const auto& tri : surface.triangles) {
     const Vec3 a = verts[tri[0]] - p, b = verts[tri[1]] - p, c = verts[tri[2]] - p;
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
     const double numer = a.dot(b.cross(c));

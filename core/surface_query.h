@@ -23,6 +23,10 @@ struct SurfacePoint {
   }
 };
 
+// Generalized winding number of `surface` at p (sum of signed solid angles / 4 pi): 1 inside a
+// closed outward surface, 0 outside.
+double winding_number(const TriSurface& surface, const Vec3& p);
+
 class SurfaceQuery {
  public:
   explicit SurfaceQuery(const TriSurface& surface);
@@ -34,9 +38,7 @@ class SurfaceQuery {
   SurfacePoint closest(const Vec3& p) const;
   // Closest point on one triangle, with the pseudonormal of the feature holding it.
   SurfacePoint closest_on_triangle(const Vec3& p, int32_t triangle) const;
-  // Generalized winding number (sum of signed solid angles / 4 pi): 1 inside a closed
-  // outward surface, 0 outside.
-  double winding_number(const Vec3& p) const;
+  double winding_number(const Vec3& p) const { return hexcut::winding_number(*surface_, p); }
   // Unit normal of a triangle.
   const Vec3& face_normal(int32_t triangle) const { return face_normals_[triangle]; }
 

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "core/cavities.h"
+
 namespace hexcut {
 namespace {
 
@@ -125,20 +127,13 @@ void measure(const std::vector<Vec3>& v, const std::vector<Triangle>& triangles,
     r->bbox.lo = r->bbox.lo.cwiseMin(p);
     r->bbox.hi = r->bbox.hi.cwiseMax(p);
   }
-  // Tets from the box centre rather than the origin: the same volume for a closed surface,
-  // with less cancellation when the surface lies far from the origin.
-  const Vec3 c = 0.5 * (r->bbox.lo + r->bbox.hi);
-  double volume = 0, area = 0;
-  for (const Triangle& t : triangles) {
-    const Vec3 a = v[t[0]] - c, b = v[t[1]] - c, d = v[t[2]] - c;
-    volume += a.dot(b.cross(d));
-    area += (b - a).cross(d - a).norm();
-  }
-  r->signed_volume = volume / 6;
+  double area = 0;
+  for (const Triangle& t : triangles) area += (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
+  r->signed_volume = signed_volume(v, triangles);
   r->area = area / 2;
 }
 
-// Compacts the vertices to those used, checks and measures, and orients a closed surface.
+// Compacts the vertices to those used, checks and measures.
 CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices,
                       std::vector<Triangle> triangles, int64_t dropped) {
   CheckedSurface out;
@@ -163,11 +158,6 @@ CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices
   r.closed = !triangles.empty() && r.open_edges == 0 && r.nonmanifold_edges == 0 &&
              r.inconsistent_edges == 0;
   measure(s.vertices, triangles, &r);
-  if (r.closed && r.signed_volume < 0) {
-    for (Triangle& t : triangles) std::swap(t[1], t[2]);
-    r.signed_volume = -r.signed_volume;
-    r.flipped = true;
-  }
   s.triangles = std::move(triangles);
   s.closed = r.closed;
   return out;
@@ -222,6 +212,23 @@ std::vector<CheckedSurface> repair_surface_components(const RawSurface& raw) {
   return out;
 }
 
+void orient_closed_surfaces(std::vector<CheckedSurface>& surfaces) {
+  std::vector<const TriSurface*> all;
+  for (const CheckedSurface& s : surfaces) all.push_back(&s.surface);
+  const std::vector<SurfaceWinding> windings = surface_windings(all);
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    if (!windings[i].inward) continue;
+    SurfaceReport& r = surfaces[i].report;
+    if (windings[i].host >= 0) {
+      r.cavity_of = surfaces[windings[i].host].report.name;
+      continue;
+    }
+    for (Triangle& t : surfaces[i].surface.triangles) std::swap(t[1], t[2]);
+    r.signed_volume = -r.signed_volume;
+    r.flipped = true;
+  }
+}
+
 std::vector<std::string> surface_problems(const SurfaceReport& r) {
   std::vector<std::string> problems;
   const auto add = [&](int64_t count, const char* what) {
@@ -241,7 +248,9 @@ std::vector<std::string> surface_problems(const SurfaceReport& r) {
 }
 
 std::string surface_orientation(const SurfaceReport& r) {
-  if (r.closed) return r.flipped ? "inward, flipped" : "outward";
+  if (r.closed && r.flipped) return "inward, flipped";
+  if (r.closed && !r.cavity_of.empty()) return "inward, a cavity of '" + r.cavity_of + "'";
+  if (r.closed) return "outward";
   if (r.inconsistent_edges > 0) return "inconsistent";
   if (r.nonmanifold_edges > 0) return "non-manifold";
   return "open";

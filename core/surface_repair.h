@@ -1,5 +1,6 @@
 // From triangles as a file gives them to a checked cutting surface: weld, drop degenerate
-// triangles, check the edges, measure, and turn a closed surface wound inward outward.
+// triangles, check the edges and measure; then turn the closed surfaces of a file that are wound
+// inward outward, but for the cavities (see core/cavities.h).
 #pragma once
 
 #include <array>
@@ -32,6 +33,7 @@ struct SurfaceReport {
   int64_t inconsistent_edges = 0;  // in two triangles that run through it the same way
   bool closed = false;             // no open, non-manifold or inconsistent edge
   bool flipped = false;            // closed but wound inward, so every triangle was reversed
+  std::string cavity_of;           // closed, wound inward inside this surface: a cavity of it
   double signed_volume = 0;        // tet sum; the enclosed volume only when closed
   double area = 0;
   Box bbox;
@@ -55,10 +57,15 @@ CheckedSurface repair_surface(const RawSurface& raw);
 // vertex (the first component when that vertex is in none).
 std::vector<CheckedSurface> repair_surface_components(const RawSurface& raw);
 
+// The closed surfaces of one file wound inward: a cavity (inside a closed outward one) keeps
+// its winding and names its host in `cavity_of`; the others are turned outward (`flipped`).
+void orient_closed_surfaces(std::vector<CheckedSurface>& surfaces);
+
 // The problems a report records, one phrase each ("open edges: 3"); empty for a clean surface.
 std::vector<std::string> surface_problems(const SurfaceReport& report);
 
-// "outward", "inward, flipped", "inconsistent", "non-manifold" or "open".
+// "outward", "inward, flipped", "inward, a cavity of 'NAME'", "inconsistent", "non-manifold" or
+// "open".
 std::string surface_orientation(const SurfaceReport& report);
 
 }  // namespace hexcut

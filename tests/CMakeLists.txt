@@ -31,6 +31,7 @@ add_executable(hexcut_tests
   test_node_constraint.cpp
   test_union_boundary.cpp
   test_crease_capture.cpp
+  test_cavities.cpp
   test_threads.cpp
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main

@@ -110,7 +110,8 @@ const Command kCutCommand = {
     "      -o OUT.vtk|OUT.vtu [--json]",
     "Meshes the box (default: the cutters' bounding box plus --margin cells, 2 by default)\n"
     "with --cells cells (40 by default) along its longest side, fits the grid to every\n"
-    "surface of every cutter file (closed surfaces form a union; open ones split the block),\n"
+    "surface of every cutter file (closed surfaces form a union, less the cavities: closed\n"
+    "surfaces wound inward inside them; open ones split the block),\n"
     "inserts a buffer layer of hexes on both sides of the surfaces, removes the side not\n"
     "kept (outside: the block minus the cutters; inside: the solid inside them; all: every\n"
     "region, with its id in the cell array 'region') and smooths. The result is checked:\n"

@@ -23,8 +23,9 @@ export function loadHexcut() {
   return wrapper.default({ wasmBinary: readFileSync(join(wasmDir, 'hexcut.wasm')) });
 }
 
+// A model by its name in the shared folder, or by an absolute path.
 export function model(name) {
-  return new Uint8Array(readFileSync(join(modelsDir, name)));
+  return new Uint8Array(readFileSync(resolve(modelsDir, name)));
 }
 
 // Runs the native CLI; throws unless it exists (the reference is not optional).
