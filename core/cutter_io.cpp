@@ -115,6 +115,15 @@ Result<CutterSet> load(std::string_view bytes, const std::string& source,
       set.warnings.push_back(part + std::to_string(r.degenerate_dropped) +
                              " degenerate triangles dropped");
     }
+    if (r.internal_dropped > 0) {
+      set.warnings.push_back(part + std::to_string(r.internal_dropped) +
+                             " triangles of faces shared by touching solids dropped (in pairs "
+                             "wound opposite ways: the solids' union is kept)");
+    }
+    if (r.duplicate_dropped > 0) {
+      set.warnings.push_back(part + std::to_string(r.duplicate_dropped) +
+                             " duplicate triangles dropped");
+    }
     if (r.triangles == 0) {
       set.warnings.push_back(part + "no triangles; skipped");
       continue;

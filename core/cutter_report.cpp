@@ -51,6 +51,8 @@ json to_json(const CutterSet& set) {
         {"vertices", r.vertices},
         {"input_triangles", r.input_triangles},
         {"degenerate_dropped", r.degenerate_dropped},
+        {"internal_dropped", r.internal_dropped},
+        {"duplicate_dropped", r.duplicate_dropped},
         {"open_edges", r.open_edges},
         {"nonmanifold_edges", r.nonmanifold_edges},
         {"inconsistent_edges", r.inconsistent_edges},

@@ -40,7 +40,7 @@ struct PositionHash {
 struct Welded {
   std::vector<Vec3> vertices;  // not yet compacted: a dropped triangle may leave some unused
   std::vector<Triangle> kept;
-  std::vector<Triangle> dropped;  // degenerate
+  std::vector<Triangle> degenerate, internal, duplicate;  // dropped, see drop_coincident
 };
 
 bool is_degenerate(const Triangle& t, const std::vector<Vec3>& v) {
@@ -65,7 +65,7 @@ Welded weld(const RawSurface& raw) {
   }
   for (const Triangle& t : raw.triangles) {
     const Triangle u{id[t[0]], id[t[1]], id[t[2]]};
-    (is_degenerate(u, w.vertices) ? w.dropped : w.kept).push_back(u);
+    (is_degenerate(u, w.vertices) ? w.degenerate : w.kept).push_back(u);
   }
   return w;
 }
@@ -133,16 +133,76 @@ void measure(const std::vector<Vec3>& v, const std::vector<Triangle>& triangles,
   r->area = area / 2;
 }
 
+// Of triangles on the same three vertices, a pair wound opposite ways whose edges all have other
+// triangles too on both sides (four uses at least) is a face between two solids that touch
+// there: inside their union, so both go (two boxes sharing a face become one closed box, not a
+// non-manifold surface). Elsewhere such a pair is a fold of the surface, and stays. Of the
+// copies wound the same way, the first stays.
+void drop_coincident(Welded& w) {
+  struct Entry {
+    Triangle corners;  // ascending
+    bool forward;      // wound as the ascending order is
+    int32_t index;
+  };
+  std::vector<int32_t> least_edge_uses(w.kept.size(), INT32_MAX);
+  const std::vector<EdgeUse> uses = edge_uses(w.kept);
+  for_each_edge(uses, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+      int32_t& least = least_edge_uses[uses[i].triangle];
+      least = std::min(least, static_cast<int32_t>(last - first));
+    }
+  });
+  std::vector<Entry> entries;
+  entries.reserve(w.kept.size());
+  for (size_t i = 0; i < w.kept.size(); ++i) {
+    const Triangle& t = w.kept[i];
+    Triangle sorted = t;
+    std::sort(sorted.begin(), sorted.end());
+    const int first = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
+    entries.push_back({sorted, t[(first + 1) % 3] == sorted[1], static_cast<int32_t>(i)});
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.corners != b.corners ? a.corners < b.corners : a.index < b.index;
+  });
+  enum Fate : uint8_t { kKept, kInternal, kDuplicate };
+  std::vector<uint8_t> fate(w.kept.size(), kKept);
+  for (size_t first = 0, last; first < entries.size(); first = last) {
+    std::vector<int32_t> forward, backward;
+    for (last = first; last < entries.size() && entries[last].corners == entries[first].corners;
+         ++last)
+      (entries[last].forward ? forward : backward).push_back(entries[last].index);
+    const bool between_solids = least_edge_uses[entries[first].index] >= 4;
+    const size_t pairs = between_solids ? std::min(forward.size(), backward.size()) : 0;
+    for (size_t k = 0; k < pairs; ++k) fate[forward[k]] = fate[backward[k]] = kInternal;
+    for (const std::vector<int32_t>* same : {&forward, &backward})
+      for (size_t k = pairs + 1; k < same->size(); ++k) fate[(*same)[k]] = kDuplicate;
+  }
+  std::vector<Triangle> kept;
+  for (size_t i = 0; i < w.kept.size(); ++i) {
+    if (fate[i] == kKept) kept.push_back(w.kept[i]);
+    if (fate[i] == kInternal) w.internal.push_back(w.kept[i]);
+    if (fate[i] == kDuplicate) w.duplicate.push_back(w.kept[i]);
+  }
+  w.kept = std::move(kept);
+}
+
+// How many triangles of a surface weld() dropped.
+struct Dropped {
+  int64_t degenerate = 0, internal = 0, duplicate = 0;
+};
+
 // Compacts the vertices to those used, checks and measures.
 CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices,
-                      std::vector<Triangle> triangles, int64_t dropped) {
+                      std::vector<Triangle> triangles, const Dropped& dropped) {
   CheckedSurface out;
   SurfaceReport& r = out.report;
   TriSurface& s = out.surface;
   r.name = s.name = name;
-  r.degenerate_dropped = dropped;
+  r.degenerate_dropped = dropped.degenerate;
+  r.internal_dropped = dropped.internal;
+  r.duplicate_dropped = dropped.duplicate;
   r.triangles = static_cast<int64_t>(triangles.size());
-  r.input_triangles = r.triangles + dropped;
+  r.input_triangles = r.triangles + dropped.degenerate + dropped.internal + dropped.duplicate;
 
   std::vector<int32_t> id(vertices.size(), -1);
   for (const Triangle& t : triangles) id[t[0]] = id[t[1]] = id[t[2]] = 0;
@@ -172,11 +232,16 @@ int32_t find_root(std::vector<int32_t>& parent, int32_t i) {
 
 CheckedSurface repair_surface(const RawSurface& raw) {
   Welded w = weld(raw);
-  return finish(raw.name, w.vertices, std::move(w.kept), static_cast<int64_t>(w.dropped.size()));
+  drop_coincident(w);
+  const Dropped dropped{static_cast<int64_t>(w.degenerate.size()),
+                        static_cast<int64_t>(w.internal.size()),
+                        static_cast<int64_t>(w.duplicate.size())};
+  return finish(raw.name, w.vertices, std::move(w.kept), dropped);
 }
 
 std::vector<CheckedSurface> repair_surface_components(const RawSurface& raw) {
   Welded w = weld(raw);
+  drop_coincident(w);
   const int32_t n = static_cast<int32_t>(w.kept.size());
   std::vector<int32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -200,9 +265,14 @@ std::vector<CheckedSurface> repair_surface_components(const RawSurface& raw) {
     parts[c].push_back(w.kept[t]);
     for (int32_t v : w.kept[t]) component_of_vertex[v] = c;
   }
-  if (parts.empty()) parts.emplace_back();  // all degenerate: one empty surface reports them
-  std::vector<int64_t> dropped(parts.size(), 0);
-  for (const Triangle& t : w.dropped) ++dropped[std::max(component_of_vertex[t[0]], 0)];
+  if (parts.empty()) parts.emplace_back();  // all dropped: one empty surface reports them
+  std::vector<Dropped> dropped(parts.size());
+  const auto count = [&](const std::vector<Triangle>& triangles, int64_t Dropped::*field) {
+    for (const Triangle& t : triangles) ++(dropped[std::max(component_of_vertex[t[0]], 0)].*field);
+  };
+  count(w.degenerate, &Dropped::degenerate);
+  count(w.internal, &Dropped::internal);
+  count(w.duplicate, &Dropped::duplicate);
 
   std::vector<CheckedSurface> out;
   for (size_t c = 0; c < parts.size(); ++c) {
@@ -235,6 +305,8 @@ std::vector<std::string> surface_problems(const SurfaceReport& r) {
     if (count > 0) problems.push_back(std::string(what) + ": " + std::to_string(count));
   };
   add(r.degenerate_dropped, "degenerate triangles dropped");
+  add(r.internal_dropped, "triangles of faces shared by touching solids dropped");
+  add(r.duplicate_dropped, "duplicate triangles dropped");
   add(r.open_edges, "open edges");
   add(r.nonmanifold_edges, "non-manifold edges");
   add(r.inconsistent_edges, "inconsistently oriented edges");

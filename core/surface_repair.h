@@ -28,6 +28,8 @@ struct SurfaceReport {
   int64_t triangles = 0;           // kept
   int64_t vertices = 0;            // after welding, only those the kept triangles use
   int64_t degenerate_dropped = 0;  // a repeated vertex or zero area
+  int64_t internal_dropped = 0;    // on the vertices of another wound the opposite way, in pairs
+  int64_t duplicate_dropped = 0;   // on the vertices of another wound the same way
   int64_t open_edges = 0;          // in one triangle only
   int64_t nonmanifold_edges = 0;   // in more than two triangles
   int64_t inconsistent_edges = 0;  // in two triangles that run through it the same way

@@ -487,6 +487,37 @@ TEST_CASE("cutter_io: -0 welds onto 0, degenerate triangles dropped and counted,
   CHECK(any_has(set->warnings, "1 trailing indices ignored"));
 }
 
+TEST_CASE(
+    "cutter_io: a face two solids share is dropped, their union kept, and duplicate triangles") {
+  // Two unit cubes side by side along x, sharing the face x = 1 (triangulated alike: the
+  // second cube's triangles there are the first's, reversed), and one triangle twice.
+  std::vector<Vec3> corners = cube_corners();
+  Triangles triangles = cube_triangles();
+  for (const Vec3& p : cube_corners()) corners.push_back(p + Vec3(1, 0, 0));
+  const Triangles cube = cube_triangles();
+  for (size_t i = 0; i < 10; ++i)  // all but its face x = 0, the last two triangles
+    triangles.push_back({cube[i][0] + 8, cube[i][1] + 8, cube[i][2] + 8});
+  for (size_t i : {6, 7}) triangles.push_back({cube[i][0], cube[i][2], cube[i][1]});
+  triangles.push_back(triangles[0]);
+  Result<CutterSet> set = from_bytes(binary_stl(corners, triangles), "pair.stl");
+  const SurfaceReport& r = only_report(set);
+  CHECK(r.input_triangles == 25);
+  CHECK(r.internal_dropped == 4);  // the shared face, two triangles from each cube
+  CHECK(r.duplicate_dropped == 1);
+  CHECK(r.triangles == 20);
+  CHECK(r.vertices == 12);
+  CHECK(r.closed);
+  CHECK(r.signed_volume == Approx(2.0));
+  CHECK(any_has(set->warnings, "4 triangles of faces shared by touching solids dropped"));
+  CHECK(any_has(set->warnings, "1 duplicate triangles dropped"));
+  // A triangle and its reverse alone are a fold, not a face between solids: both stay.
+  const Triangles fold{{0, 1, 2}, {0, 2, 1}};
+  const Result<CutterSet> fold_set = from_bytes(binary_stl(corners, fold), "fold.stl");
+  const SurfaceReport& folded = only_report(fold_set);
+  CHECK(folded.internal_dropped == 0);
+  CHECK(folded.triangles == 2);
+}
+
 TEST_CASE("cutter_io: ASCII STL, and a binary STL whose header starts with \"solid\"") {
   check_unit_cube(from_bytes(ascii_stl(cube_corners(), cube_triangles(), "box"), "box.stl"));
   CHECK(only_report(from_bytes(ascii_stl(cube_corners(), cube_triangles(), "box"), "b.stl")).name ==
