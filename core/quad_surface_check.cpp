@@ -4,16 +4,9 @@
 #include <numeric>
 
 #include "core/node_set_groups.h"
+#include "core/union_find.h"
 
 namespace hexcut {
-namespace {
-
-int32_t find_root(std::vector<int32_t>& parent, int32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
 
 QuadSurfaceDefects quad_surface_defects(const std::vector<int32_t>& quads,
                                         const std::vector<int32_t>& patch, int32_t num_nodes) {

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/cavities.h"
+#include "core/union_find.h"
 
 namespace hexcut {
 namespace {
@@ -221,11 +222,6 @@ CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices
   s.triangles = std::move(triangles);
   s.closed = r.closed;
   return out;
-}
-
-int32_t find_root(std::vector<int32_t>& parent, int32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
 }
 
 }  // namespace

@@ -6,13 +6,10 @@
 #include <string>
 #include <utility>
 
+#include "core/union_find.h"
+
 namespace hexcut {
 namespace {
-
-int32_t find_root(std::vector<int32_t>& parent, int32_t v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
 
 // Calls visit(lo, hi, a, b) for each edge (vertex ids lo < hi) shared by triangles a and b.
 template <class Visit>
