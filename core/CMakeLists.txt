@@ -8,6 +8,7 @@ add_library(hexcut_core
   stl_reader.cpp
   surface_repair.cpp
   cavities.cpp
+  touching_solids.cpp
   self_intersection.cpp
   utf8.cpp
   tinygltf_impl.cpp

@@ -14,6 +14,7 @@
 #include "core/projection_surfaces.h"
 #include "core/quality_fields.h"
 #include "core/surface_query.h"
+#include "core/touching_solids.h"
 #include "core/tri_surface_components.h"
 #include "core/union_boundary.h"
 
@@ -95,8 +96,9 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   };
 
   if (Status s = check_cut_options(options); !s) return s;
-  // Cutters: one per connected piece, with the cavities it holds (see core/cavities.h); closed
-  // pieces form a union, open ones split the block.
+  // Cutters: one per connected piece (closed ones that touch along shared faces as one, see
+  // core/touching_solids.h), with the cavities it holds (core/cavities.h); closed pieces form a
+  // union, open ones split the block.
   std::vector<TriSurface> cutters;
   std::vector<int32_t> source;  // per piece: its input cutter
   int64_t triangles = 0;
@@ -110,6 +112,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     }
   }
   if (cutters.empty()) return Status::error("cut: no cutting surfaces given");
+  merge_touching_solids(cutters, source, result.warnings);
   merge_cavities(cutters, source, result.warnings);
   if (cutters.size() > 127) return Status::error("cut: more than 127 cutting surfaces");
   std::vector<SideField> sides;

@@ -32,6 +32,7 @@ add_executable(hexcut_tests
   test_union_boundary.cpp
   test_crease_capture.cpp
   test_cavities.cpp
+  test_touching_solids.cpp
   test_threads.cpp
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main
