@@ -1,13 +1,12 @@
 // cut() in wasm against `hexcut cut` natively: the native suite's cases (tests/
 // test_cut_models.cpp), option variants, the bad models, progress, cancelling, memory limits.
 import assert from 'node:assert/strict';
-import { mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { test } from 'node:test';
 
 import {
-  assertSameDoubles, HexcutError, loadHexcut, model, modelsDir, readLegacyVtk, runNative, withTempDir,
+  assertSameDoubles, HexcutError, loadHexcut, model, modelsDir, readLegacyVtk, repo, runNative, withTempDir,
 } from './helpers.mjs';
 
 const hexcut = await loadHexcut();
@@ -106,29 +105,8 @@ parityTests(['sphere.stl'], { margin: 1, cells: 12, buffer: false, smooth: 0 });
 parityTests(['wavy_sheet.glb'], { box: BLOCK, cells: 16, keep: 'all', smooth: 0 });
 parityTests(['torus.glb', 'cylinder.stl'], { box: BLOCK, cells: 14, smooth: 5 });
 
-// A hollow sphere: sphere.stl with a copy at half the size, wound inward, as its cavity (an
-// STL of two parts, the second a cavity of the first).
-function hollowSphereStl() {
-  const sphere = model('sphere.stl');
-  const count = new DataView(sphere.buffer).getUint32(80, true);
-  const out = new Uint8Array(84 + 2 * 50 * count);
-  out.set(sphere.subarray(0, 84 + 50 * count));
-  const view = new DataView(out.buffer);
-  view.setUint32(80, 2 * count, true);
-  for (let t = 0; t < count; t++) {
-    const from = 84 + 50 * t, to = 84 + 50 * (count + t);
-    // Vertices 0, 2, 1 (reversed), each halved about the origin, the sphere's centre.
-    [0, 2, 1].forEach((v, i) => {
-      for (let a = 0; a < 3; a++) {
-        view.setFloat32(to + 12 + 12 * i + 4 * a, view.getFloat32(from + 12 + 12 * v + 4 * a, true) / 2, true);
-      }
-    });
-  }
-  const path = join(mkdtempSync(join(tmpdir(), 'hexcut-hollow-')), 'hollow_sphere.stl');
-  writeFileSync(path, out);
-  return path;
-}
-parityTests([hollowSphereStl()], { cells: 16, keep: 'inside' }, (r) => {
+// A hollow sphere: a part and its cavity (examples/models/hollow_sphere.glb).
+parityTests([join(repo, 'examples/models/hollow_sphere.glb')], { cells: 16, keep: 'inside' }, (r) => {
   assert.equal(r.check.valid, true);
   // The shell, 7/8 of the sphere's 0.1792 (less what the cells cut off): no hex in the cavity.
   const volume = Object.values(r.report.region_volumes).reduce((a, b) => a + b, 0);

@@ -83,8 +83,11 @@ function showNewCutters() {
   viewer.fitView();
 }
 
+// An example whose option has data-keep (the hollow sphere: its solid is the shell) sets Keep.
 async function loadExample(name) {
   clearErrors();
+  const keep = document.querySelector(`#example option[value="${name}"]`)?.dataset.keep;
+  if (keep) document.querySelector(`input[name="keep"][value="${keep}"]`).checked = true;
   const url = `examples/models/${name}.glb`;
   try {
     const response = await fetch(url);

@@ -4,7 +4,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { MODELS_DIR, nonBackgroundPixels, session } from './harness.js';
+import { MODELS_DIR, nonBackgroundPixels, REPO_DIR, session } from './harness.js';
 import { nativeCut, nativeQuality, parseLegacyVTK, parseVTU } from './native.js';
 
 const browser = session();
@@ -215,6 +215,19 @@ test('a file dropped on the page is loaded as a cutter and shown', async () => {
   assert.equal(await page.locator('#show-cutters').isChecked(), true);
   const { count, total } = await nonBackgroundPixels(page, '[data-testid="viewer"]');
   assert.ok(count > 0.02 * total, `only ${count} of ${total} pixels show the cutters`);
+});
+
+test('the hollow sphere example lists its cavity, keeps the shell inside, as natively', async () => {
+  await page.locator('#example').selectOption('hollow_sphere');
+  await page.locator('#cutter-list li', { hasText: 'a cavity of it' }).waitFor();
+  await runAndWait();
+  const inputs = await page.evaluate(() => window.hexcutApp.state.inputs);
+  assert.equal(inputs.keep, 'inside');
+  const native = nativeCut(join(REPO_DIR, 'examples/models/hollow_sphere.glb'), inputs);
+  assert.equal((await pageStats()).hexes, native.quality.hexes);
+  // The shell: 7/8 of the sphere's 0.1792 less what the cells cut off, no hex in the cavity.
+  const volume = Object.values(native.region_volumes).reduce((a, b) => a + b, 0);
+  assert.ok(Math.abs(volume / (0.875 * 0.1792063) - 1) < 0.03, `volume ${volume}`);
 });
 
 test('no console errors on the page', () => {
