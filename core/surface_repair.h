@@ -28,8 +28,8 @@ struct SurfaceReport {
   int64_t triangles = 0;           // kept
   int64_t vertices = 0;            // after welding, only those the kept triangles use
   int64_t degenerate_dropped = 0;  // a repeated vertex or zero area
-  int64_t internal_dropped = 0;    // on the vertices of another wound the opposite way, in pairs
-  int64_t duplicate_dropped = 0;   // on the vertices of another wound the same way
+  int64_t internal_dropped = 0;    // of faces two touching solids share (see repair_surface)
+  int64_t duplicate_dropped = 0;   // copies of another triangle wound the same way
   int64_t open_edges = 0;          // in one triangle only
   int64_t nonmanifold_edges = 0;   // in more than two triangles
   int64_t inconsistent_edges = 0;  // in two triangles that run through it the same way
@@ -49,14 +49,16 @@ struct CheckedSurface {
   SurfaceReport report;
 };
 
-// Welds vertices of exactly equal position (never across surfaces), drops degenerate triangles,
-// then checks and measures the rest as one surface.
+// Welds vertices of exactly equal position (never across surfaces), drops degenerate triangles
+// and coincident ones (a triangle and its reverse whose edges other triangles also use on both
+// sides, a face two touching solids share; all but one of the copies wound alike), then checks
+// and measures the rest as one surface.
 CheckedSurface repair_surface(const RawSurface& raw);
 
 // The same, but one surface per edge-connected component, in the order of their first
 // triangles: for STL, which has no parts of its own. Surfaces touching only at vertices are
-// separate components. Each degenerate triangle counts against the component of its first
-// vertex (the first component when that vertex is in none).
+// separate components. Each dropped triangle counts against the component of its first vertex
+// (the first component when that vertex is in none).
 std::vector<CheckedSurface> repair_surface_components(const RawSurface& raw);
 
 // The closed surfaces of one file wound inward: a cavity (inside a closed outward one) keeps
