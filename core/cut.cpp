@@ -173,6 +173,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   std::vector<GridField> fields = classify();
   if (cancelled) return Status::error("cancelled");
   if (Status s = check_cutters_change_cells(pieces, grid, fields, result.warnings); !s) return s;
+  warn_touching_closed_cutters(pieces, grid, fields, result.warnings);
   clock.end("classify");
 
   const ProjectionSurfaces projection(cutters, options.crease_degrees);

@@ -203,6 +203,52 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
   return Status();
 }
 
+void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& grid,
+                                  const std::vector<GridField>& fields,
+                                  std::vector<std::string>& warnings) {
+  std::vector<int32_t> closed;
+  for (size_t p = 0; p < cutters.pieces.size(); ++p)
+    if (cutters.pieces[p].closed) closed.push_back(static_cast<int32_t>(p));
+  const size_t n = closed.size();
+  if (n < 2) return;
+  const double near = 0.5 * grid.spacing().minCoeff();
+  std::vector<uint8_t> overlap(n * n, 0);
+  std::vector<int32_t> touch(n * n, -1);     // per pair: the node nearest both
+  std::vector<double> gap(n * n, INFINITY);  // ... and its larger distance to them
+  std::vector<int32_t> close_by;             // of `closed`, those near the node
+  for (int32_t node = 0; node < grid.num_nodes(); ++node) {
+    close_by.clear();
+    for (size_t a = 0; a < n; ++a) {
+      const double d = fields[closed[a]].sdf[node];
+      if (d < near) close_by.push_back(static_cast<int32_t>(a));
+    }
+    for (size_t i = 0; i < close_by.size(); ++i)
+      for (size_t j = i + 1; j < close_by.size(); ++j) {
+        const int32_t a = close_by[i], b = close_by[j];
+        const double da = fields[closed[a]].sdf[node], db = fields[closed[b]].sdf[node];
+        if (da < 0 && db < 0) overlap[a * n + b] = 1;
+        const double apart = std::max(std::abs(da), std::abs(db));
+        if (apart < near && apart < gap[a * n + b]) {
+          gap[a * n + b] = apart;
+          touch[a * n + b] = node;
+        }
+      }
+  }
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b) {
+      const int32_t node = touch[a * n + b];
+      if (node < 0 || overlap[a * n + b]) continue;
+      const auto [i, j, k] = grid.node_ijk(node);
+      warnings.push_back(
+          "cutters '" + cutters.inputs[cutters.source[closed[a]]].name + "' and '" +
+          cutters.inputs[cutters.source[closed[b]]].name + "' come within half a cell of each " +
+          "other near " + point_text(grid.node_position(i, j, k)) +
+          " without overlapping (touching, or apart by less than the cells resolve): their union "
+          "is pinched there, so the hexes near it may be poor or invalid; let them overlap, move "
+          "them apart, or use more cells");
+    }
+}
+
 Status check_self_intersections(const CutterPieces& cutters, Keep keep,
                                 std::vector<std::string>& warnings) {
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {

@@ -47,6 +47,14 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
                                   const std::vector<GridField>& fields,
                                   std::vector<std::string>& warnings);
 
+// Closed pieces of the union that come within half a cell of each other at a grid node, with no
+// node inside both: touching at a point or a face, or apart by less than the cells resolve, their
+// union is pinched there and the hexes near it may be poor or invalid. A warning per pair,
+// naming the cutters and the node.
+void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& grid,
+                                  const std::vector<GridField>& fields,
+                                  std::vector<std::string>& warnings);
+
 // A closed piece that intersects itself is an error when `keep` needs its inside (inside or
 // outside), a warning for keep all; an open piece that does is a warning. Messages name the
 // cutter, a crossing pair of its triangles (indices into the cutter as given) and a point.

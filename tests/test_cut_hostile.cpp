@@ -267,6 +267,24 @@ TEST_CASE("hostile cut: two closed cutters crossing each other are a union, not 
   CHECK(r->warnings.empty());
 }
 
+TEST_CASE("hostile cut: closed cutters that touch without overlapping are named, with the point") {
+  CutOptions o = small(20);
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  o.keep = Keep::kInside;
+  for (const double centre : {0.2, 0.1}) {  // tangent at the origin, then overlapping
+    TriSurface a = icosphere(Vec3(-centre, 0, 0), 0.2, 3),
+               b = icosphere(Vec3(centre, 0, 0), 0.2, 3);
+    a.name = "a";
+    b.name = "b";
+    Result<CutResult> r = cut({a, b}, o);
+    REQUIRE(r.ok());
+    INFO(centre);
+    CHECK(any_has(r->warnings,
+                  "cutters 'a' and 'b' come within half a cell of each other near "
+                  "(0, 0, 0) without overlapping") == (centre == 0.2));
+  }
+}
+
 TEST_CASE("determinism: the same cut twice writes the same bytes") {
   CutOptions o = small(8);
   o.smooth_iterations = 3;
