@@ -32,6 +32,8 @@ CornerKey corner_key(const TriSurface& s, const std::array<int32_t, 3>& t) {
 void merge_touching_solids(std::vector<TriSurface>& cutters, std::vector<int32_t>& source,
                            std::vector<std::string>& warnings) {
   const int32_t n = static_cast<int32_t>(cutters.size());
+  const auto closed = [](const TriSurface& c) { return c.closed; };
+  if (std::count_if(cutters.begin(), cutters.end(), closed) < 2) return;
   std::vector<std::pair<CornerKey, int32_t>> keys;  // per triangle of a closed cutter
   for (int32_t c = 0; c < n; ++c)
     if (cutters[c].closed)
