@@ -73,11 +73,7 @@ void merge_cavities(std::vector<TriSurface>& cutters, std::vector<int32_t>& sour
     const SurfaceWinding& w = windings[i];
     if (w.inward && w.host >= 0) {
       TriSurface& host = cutters[w.host];
-      const int32_t offset = static_cast<int32_t>(host.vertices.size());
-      host.vertices.insert(host.vertices.end(), cutters[i].vertices.begin(),
-                           cutters[i].vertices.end());
-      for (const auto& t : cutters[i].triangles)
-        host.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+      append_surface(cutters[i], host.vertices, host.triangles);
       continue;
     }
     if (w.inward) {

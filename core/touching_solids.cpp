@@ -58,13 +58,7 @@ void merge_touching_solids(std::vector<TriSurface>& cutters, std::vector<int32_t
     if (group.size() > 1 && group[0] != c) continue;  // merged into the group's first
     if (group.size() > 1) {
       RawSurface raw{cutters[c].name, {}, {}};
-      for (int32_t g : group) {
-        const int32_t offset = static_cast<int32_t>(raw.positions.size());
-        raw.positions.insert(raw.positions.end(), cutters[g].vertices.begin(),
-                             cutters[g].vertices.end());
-        for (const auto& t : cutters[g].triangles)
-          raw.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-      }
+      for (int32_t g : group) append_surface(cutters[g], raw.positions, raw.triangles);
       CheckedSurface solid = repair_surface(raw);
       if (solid.report.closed) {
         std::string names;

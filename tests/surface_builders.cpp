@@ -82,9 +82,7 @@ TriSurface turned_cube(double half) {
 
 TriSurface merged(const TriSurface& a, const TriSurface& b) {
   TriSurface s = a;
-  const int32_t offset = static_cast<int32_t>(a.vertices.size());
-  s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (auto t : b.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  append_surface(b, s.vertices, s.triangles);
   return s;
 }
 
