@@ -8,15 +8,6 @@
 namespace hexcut {
 namespace {
 
-Box bounds(const std::vector<Vec3>& vertices) {
-  Box box{vertices[0], vertices[0]};
-  for (const Vec3& p : vertices) {
-    box.lo = box.lo.cwiseMin(p);
-    box.hi = box.hi.cwiseMax(p);
-  }
-  return box;
-}
-
 bool within(const Box& inner, const Box& outer) {
   return (inner.lo.array() >= outer.lo.array()).all() &&
          (inner.hi.array() <= outer.hi.array()).all();
@@ -29,7 +20,7 @@ double signed_volume(const std::vector<Vec3>& vertices,
   if (vertices.empty()) return 0;
   // Tets from the box centre rather than the origin: the same volume for a closed surface,
   // with less cancellation when the surface lies far from the origin.
-  const Box box = bounds(vertices);
+  const Box box = bounds_of(vertices);
   const Vec3 c = 0.5 * (box.lo + box.hi);
   double volume = 0;
   for (const auto& t : triangles) {
@@ -47,7 +38,7 @@ std::vector<SurfaceWinding> surface_windings(const std::vector<const TriSurface*
     const TriSurface& s = *surfaces[i];
     if (!s.closed || s.vertices.empty()) continue;
     volume[i] = signed_volume(s.vertices, s.triangles);
-    box[i] = bounds(s.vertices);
+    box[i] = bounds_of(s.vertices);
   }
   std::vector<SurfaceWinding> windings(n);
   for (size_t i = 0; i < n; ++i) {

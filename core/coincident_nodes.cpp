@@ -38,12 +38,11 @@ std::vector<CoincidentNode> coincident_nodes(const std::vector<double>& position
     return Vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
   };
   std::vector<int32_t> nodes;
-  Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+  Box box = Box::empty();
   for (int32_t i = 0; i < num_nodes; ++i) {
     if ((!consider.empty() && !consider[i]) || !point(i).allFinite()) continue;
     nodes.push_back(i);
-    box.lo = box.lo.cwiseMin(point(i));
-    box.hi = box.hi.cwiseMax(point(i));
+    box.include(point(i));
   }
   if (nodes.empty()) return {};
   // Cells much larger than the tolerance: a node looks into a neighbour cell only when it lies

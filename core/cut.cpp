@@ -22,12 +22,9 @@ namespace hexcut {
 namespace {
 
 Box bounding_box(const std::vector<TriSurface>& surfaces) {
-  Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+  Box box = Box::empty();
   for (const TriSurface& s : surfaces)
-    for (const Vec3& v : s.vertices) {
-      box.lo = box.lo.cwiseMin(v);
-      box.hi = box.hi.cwiseMax(v);
-    }
+    for (const Vec3& v : s.vertices) box.include(v);
   return box;
 }
 

@@ -161,14 +161,13 @@ void check_nodes(const HexMesh& mesh, const CheckOptions& options, CheckReport& 
     if (n >= 0 && n < mesh.num_nodes()) used[n] = 1;
   }
   Offenders unused, non_finite, coincident;
-  Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+  Box box = Box::empty();
   for (int32_t i = 0; i < mesh.num_nodes(); ++i) {
     const Vec3 p = mesh.node(i);
     if (!p.allFinite()) {
       non_finite.add(i);
     } else if (used[i]) {
-      box.lo = box.lo.cwiseMin(p);
-      box.hi = box.hi.cwiseMax(p);
+      box.include(p);
     }
     if (!used[i]) unused.add(i);
   }

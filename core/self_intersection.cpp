@@ -156,12 +156,9 @@ class Search {
   int32_t build(int32_t first, int32_t end) {
     const int32_t id = static_cast<int32_t>(nodes_.size());
     nodes_.push_back({});
-    Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+    Box box = Box::empty();
     for (int32_t k = first; k < end; ++k)
-      for (int32_t vid : tris_[order_[k]]) {
-        box.lo = box.lo.cwiseMin(g_.v[vid]);
-        box.hi = box.hi.cwiseMax(g_.v[vid]);
-      }
+      for (int32_t vid : tris_[order_[k]]) box.include(g_.v[vid]);
     nodes_[id].box = box;
     nodes_[id].first = first;
     nodes_[id].count = end - first;
@@ -220,12 +217,7 @@ class Search {
 };
 
 double contact_tolerance(const TriSurface& surface) {
-  Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
-  for (const Vec3& p : surface.vertices) {
-    box.lo = box.lo.cwiseMin(p);
-    box.hi = box.hi.cwiseMax(p);
-  }
-  return 1e-10 * box.size().norm();
+  return 1e-10 * bounds_of(surface.vertices).size().norm();
 }
 
 }  // namespace

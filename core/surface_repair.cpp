@@ -123,11 +123,7 @@ void count_edges(const std::vector<Triangle>& triangles, SurfaceReport* r) {
 
 void measure(const std::vector<Vec3>& v, const std::vector<Triangle>& triangles, SurfaceReport* r) {
   if (v.empty()) return;
-  r->bbox.lo = r->bbox.hi = v[0];
-  for (const Vec3& p : v) {
-    r->bbox.lo = r->bbox.lo.cwiseMin(p);
-    r->bbox.hi = r->bbox.hi.cwiseMax(p);
-  }
+  r->bbox = bounds_of(v);
   double area = 0;
   for (const Triangle& t : triangles) area += (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
   r->signed_volume = signed_volume(v, triangles);
