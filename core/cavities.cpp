@@ -68,7 +68,7 @@ void merge_cavities(std::vector<TriSurface>& cutters, std::vector<int32_t>& sour
       continue;
     }
     if (w.inward) {
-      for (auto& t : cutters[i].triangles) std::swap(t[1], t[2]);
+      reverse_winding(cutters[i].triangles);
       warnings.push_back("cutter '" + cutters[i].name +
                          "': a closed piece wound inward inside no other closed cutter; turned "
                          "outward");

@@ -193,9 +193,7 @@ class SceneReader {
     }
     surface.triangles = assemble(sequence.value(), prim.mode);
     // A mirroring transform turns counter-clockwise into clockwise.
-    if (world.linear().determinant() < 0) {
-      for (Triangle& t : surface.triangles) std::swap(t[1], t[2]);
-    }
+    if (world.linear().determinant() < 0) reverse_winding(surface.triangles);
     out_.surfaces.push_back(std::move(surface));
     return Status();
   }

@@ -285,7 +285,7 @@ void orient_closed_surfaces(std::vector<CheckedSurface>& surfaces) {
       r.cavity_of = surfaces[windings[i].host].report.name;
       continue;
     }
-    for (Triangle& t : surfaces[i].surface.triangles) std::swap(t[1], t[2]);
+    reverse_winding(surfaces[i].surface.triangles);
     r.signed_volume = -r.signed_volume;
     r.flipped = true;
   }

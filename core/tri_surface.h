@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/vec.h"
@@ -17,6 +18,11 @@ struct TriSurface {
   // Every edge in exactly two triangles, used once in each direction.
   bool closed = false;
 };
+
+// Turns each triangle the other way round (outward <-> inward).
+inline void reverse_winding(std::vector<std::array<int32_t, 3>>& triangles) {
+  for (auto& t : triangles) std::swap(t[1], t[2]);
+}
 
 // Appends the vertices and triangles of `part` to those given (no welding).
 inline void append_surface(const TriSurface& part, std::vector<Vec3>& vertices,

@@ -15,7 +15,7 @@ using Approx = Catch::Detail::Approx;
 namespace {
 
 TriSurface inside_out(TriSurface s) {
-  for (auto& t : s.triangles) std::swap(t[1], t[2]);
+  reverse_winding(s.triangles);
   return s;
 }
 

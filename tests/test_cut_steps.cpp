@@ -54,7 +54,7 @@ TEST_CASE("cut steps: sharp convex and concave edges of a closed surface in a bo
   CHECK_FALSE(has_crease_in(cube, inner, 45.0, CreaseBend::kConvex));
   // Wound inwards (the outside of a cubic cavity), the same edges are concave.
   TriSurface inward = cube;
-  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+  reverse_winding(inward.triangles);
   CHECK_FALSE(has_crease_in(inward, around, 45.0, CreaseBend::kConvex));
   CHECK(has_crease_in(inward, around, 85.0, CreaseBend::kConcave));
   // Either bend: the cube's edges whichever way it is wound.
