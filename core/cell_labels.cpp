@@ -38,14 +38,22 @@ std::vector<uint8_t> manifold_table() {
   return table;
 }
 
+// More than any distance of a centre to a surface.
+constexpr double kCrossedContactCost = 1e30;
+
 class Repairer {
  public:
+  // `side_distance[f * cells + c]`: how far cell c's centre is from side field f (only with
+  // two or more side fields).
   Repairer(const GridSpec& grid, std::vector<uint8_t>& code, const std::vector<float>& cost,
-           Keep keep)
+           const std::vector<float>& side_distance, Keep keep)
       : grid_(grid),
         code_(code),
         cost_(cost),
+        side_distance_(side_distance),
         keep_(keep),
+        kept_regions_apart_(keep == Keep::kAll ||
+                            (keep == Keep::kInside && !side_distance.empty())),
         table_(manifold_table()),
         frozen_(code.size(), 0) {}
 
@@ -54,26 +62,73 @@ class Repairer {
   // Cells with five or six faces on an interface are bumps or dents of one cell: they would
   // be squeezed flat by the snapping. Give them the code of most of their neighbours.
   void flatten_bumps() {
-    for (int32_t k = 0; k < grid_.nz; ++k)
-      for (int32_t j = 0; j < grid_.ny; ++j)
-        for (int32_t i = 0; i < grid_.nx; ++i) {
-          const int32_t c = grid_.cell_id(i, j, k);
-          std::array<uint8_t, 6> other{};
-          int count = 0;
-          const int32_t ijk[3] = {i, j, k}, n[3] = {grid_.nx, grid_.ny, grid_.nz};
-          for (int axis = 0; axis < 3; ++axis)
-            for (int dir = -1; dir <= 1; dir += 2) {
-              int32_t q[3] = {ijk[0], ijk[1], ijk[2]};
-              q[axis] += dir;
-              if (q[axis] < 0 || q[axis] >= n[axis]) continue;
-              const uint8_t neighbour = code_[grid_.cell_id(q[0], q[1], q[2])];
-              if (neighbour != code_[c]) other[count++] = neighbour;
-            }
-          if (count < 5) continue;
-          std::sort(other.begin(), other.begin() + count);
-          code_[c] = other[count / 2];  // the most frequent differing code (or one of them)
-          ++relabelled;
+    for (int32_t c = 0; c < static_cast<int32_t>(code_.size()); ++c) {
+      std::array<uint8_t, 6> other{};
+      int count = 0;
+      for (const int32_t d : face_neighbours(c))
+        if (d >= 0 && code_[d] != code_[c]) other[count++] = code_[d];
+      if (count < 5) continue;
+      std::sort(other.begin(), other.begin() + count);
+      code_[c] = other[count / 2];  // the most frequent differing code (or one of them)
+      ++relabelled;
+    }
+  }
+
+  // Two cells that share a face and lie on opposite sides of two side fields put that face on
+  // both surfaces at once: its nodes would all go onto the curve where the surfaces cross and
+  // the face would fold flat (crossing sheets, a sheet through a solid). Regions that differ in
+  // two fields should meet only along grid edges, four regions around an edge as around the
+  // curve. Each such contact is undone by moving one of its cells across fields in which they
+  // differ: of those moves, the one that leaves the fewest contacts around the cell, then the
+  // one across the surfaces nearest its centre. A move may leave as many contacts as before
+  // (one moved on, to be undone next), so each cell moves once at most, and this ends.
+  void separate_crossed_contacts() {
+    if (side_distance_.empty()) return;
+    const size_t cells = code_.size();
+    std::vector<uint8_t> moved(cells, 0);
+    std::vector<int32_t> work;
+    for (int32_t c = 0; c < static_cast<int32_t>(cells); ++c)
+      if (crossed_contacts(c, code_[c]) > 0) work.push_back(c);
+    while (!work.empty()) {
+      const int32_t c = work.back();
+      work.pop_back();
+      for (const int32_t d : face_neighbours(c)) {
+        if (d < 0 || !crossed_contact(code_[c], code_[d])) continue;
+        const uint8_t differ = code_[c] ^ code_[d];
+        int32_t best_cell = -1;
+        uint8_t best_code = 0;
+        int fewest = 7;
+        float nearest = INFINITY;
+        for (const int32_t x : {c, d}) {
+          if (moved[x]) continue;
+          const int before = crossed_contacts(x, code_[x]);
+          // Across one field, or onto the other cell's side of all of them.
+          for (int f = 0; f <= kMaxSideFields; ++f) {
+            const uint8_t across = f < kMaxSideFields ? static_cast<uint8_t>(1 << f) : differ;
+            if (!(differ & across) || (f == kMaxSideFields && (differ & (differ - 1)) == 0))
+              continue;
+            float distance = 0;
+            for (int g = 0; g < kMaxSideFields; ++g)
+              if (across & (1 << g)) distance += side_distance_[g * cells + x];
+            const uint8_t code = code_[x] ^ across;
+            const int after = crossed_contacts(x, code);
+            if (after > before || after > fewest || (after == fewest && distance >= nearest))
+              continue;
+            fewest = after;
+            nearest = distance;
+            best_cell = x;
+            best_code = code;
+          }
         }
+        if (best_cell < 0) continue;
+        code_[best_cell] = best_code;
+        moved[best_cell] = 1;
+        ++relabelled;
+        for (const int32_t e : face_neighbours(best_cell))
+          if (e >= 0 && crossed_contact(code_[best_cell], code_[e])) work.push_back(e);
+        if (best_cell == c) break;
+      }
+    }
   }
 
   // Flips cells until every grid vertex is manifold for the kept regions; each cell flips at
@@ -108,6 +163,35 @@ class Repairer {
   }
 
  private:
+  // Whether two face neighbours with these codes touch across two or more side fields where
+  // it matters: one of them is kept.
+  bool crossed_contact(uint8_t a, uint8_t b) const {
+    const uint8_t differ = a ^ b;
+    return (differ & (differ - 1)) != 0 && (code_is_kept(a, keep_) || code_is_kept(b, keep_));
+  }
+
+  // The crossed contacts cell c would have with code `code`.
+  int crossed_contacts(int32_t c, uint8_t code) const {
+    int count = 0;
+    for (const int32_t d : face_neighbours(c)) count += d >= 0 && crossed_contact(code, code_[d]);
+    return count;
+  }
+
+  // The six cells that share a face with c (-1 beyond the box).
+  std::array<int32_t, 6> face_neighbours(int32_t c) const {
+    const int32_t ijk[3] = {c % grid_.nx, (c / grid_.nx) % grid_.ny, c / (grid_.nx * grid_.ny)};
+    const int32_t n[3] = {grid_.nx, grid_.ny, grid_.nz};
+    std::array<int32_t, 6> around{};
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        int32_t q[3] = {ijk[0], ijk[1], ijk[2]};
+        q[axis] += side ? 1 : -1;
+        around[2 * axis + side] =
+            q[axis] < 0 || q[axis] >= n[axis] ? -1 : grid_.cell_id(q[0], q[1], q[2]);
+      }
+    return around;
+  }
+
   bool block_ok(const std::array<int32_t, 8>& cells) const {
     uint8_t present = 0;
     for (int o = 0; o < 8; ++o)
@@ -118,7 +202,7 @@ class Repairer {
         if (cells[o] >= 0 && member(code_[cells[o]])) set |= static_cast<uint8_t>(1 << o);
       return set;
     };
-    if (keep_ != Keep::kAll) {
+    if (!kept_regions_apart_) {
       const uint8_t set = set_of([&](uint8_t c) { return code_is_kept(c, keep_); });
       return table_[set | present << 8];
     }
@@ -152,8 +236,13 @@ class Repairer {
         const bool fixes = block_ok(cells);
         const uint8_t candidate = code_[c];
         code_[c] = old;
-        if (fixes && cost_[c] < best_fixing) {
-          best_fixing = cost_[c];
+        // A flip that puts the cell in crossed contact with a neighbour costs more than any
+        // that does not (see separate_crossed_contacts).
+        const double cost =
+            cost_[c] +
+            (crossed_contacts(c, candidate) > crossed_contacts(c, old) ? kCrossedContactCost : 0.0);
+        if (fixes && cost < best_fixing) {
+          best_fixing = cost;
           best_cell = c;
           best_code = candidate;
         }
@@ -174,7 +263,11 @@ class Repairer {
   const GridSpec& grid_;
   std::vector<uint8_t>& code_;
   const std::vector<float>& cost_;
+  const std::vector<float>& side_distance_;
   Keep keep_;
+  // Whether more than one code is kept, each its own region, which must be manifold apart:
+  // both sides, or the inside of two side fields or more.
+  bool kept_regions_apart_;
   std::vector<uint8_t> table_;
   std::vector<uint8_t> frozen_;
 };
@@ -208,6 +301,7 @@ CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& field
   const size_t num_cells = static_cast<size_t>(grid.num_cells());
   labels.code.assign(num_cells, 0);
   std::vector<float> cost(num_cells, INFINITY);
+  std::vector<float> side_distance(sides.size() > 1 ? sides.size() * num_cells : 0);
   const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
   const Vec3 half_cell = grid.spacing() / 2;
   const double near = half_cell.norm();
@@ -229,12 +323,15 @@ CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& field
           }
           if (centre < 0) labels.code[c] |= static_cast<uint8_t>(1 << f);
           cost[c] = std::min(cost[c], static_cast<float>(std::abs(centre)));
+          if (!side_distance.empty())
+            side_distance[f * num_cells + c] = static_cast<float>(std::abs(centre));
         }
   }
-  Repairer repair(grid, labels.code, cost, keep);
+  Repairer repair(grid, labels.code, cost, side_distance, keep);
   for (int round = 0; round < 8; ++round) {
     const int64_t before = repair.relabelled;
     repair.flatten_bumps();
+    repair.separate_crossed_contacts();
     labels.unresolved = repair.make_manifold();
     if (repair.relabelled == before) break;
   }

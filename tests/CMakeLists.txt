@@ -33,6 +33,7 @@ add_executable(hexcut_tests
   test_crease_capture.cpp
   test_cavities.cpp
   test_touching_solids.cpp
+  test_crossing_cutters.cpp
   test_threads.cpp
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main

@@ -32,6 +32,17 @@ GridField field_from_corner_values(const GridSpec& grid, const std::vector<doubl
   return field;
 }
 
+// A field of the given values at the grid's nodes (a linear one: exact cell-centre averages).
+template <class Value>
+GridField field_at_nodes(const GridSpec& grid, Value value) {
+  std::vector<double> values(grid.num_nodes());
+  for (int32_t k = 0; k <= grid.nz; ++k)
+    for (int32_t j = 0; j <= grid.ny; ++j)
+      for (int32_t i = 0; i <= grid.nx; ++i)
+        values[grid.node_id(i, j, k)] = value(grid.node_position(i, j, k));
+  return field_from_corner_values(grid, values);
+}
+
 }  // namespace
 
 TEST_CASE("cut steps: icosphere test surface is closed and outward") {
@@ -107,16 +118,9 @@ TEST_CASE("cut steps: a union's cells are inside when inside one of its cutters"
   // averaged over the corners of the cell (0.5..0.75)^2, is (-0.1 - 0.1 - 0.1 + 0.15) / 4 < 0:
   // that rule would cut a notch along the edge; each cutter's own average is +0.025.
   const GridSpec grid = grid_spec(Box{Vec3(0, 0, 0), Vec3(1, 0.25, 1)}, 4, 1, 4).value();
-  std::vector<double> below_x(grid.num_nodes()), below_z(grid.num_nodes());
-  for (int k = 0; k <= 4; ++k)
-    for (int j = 0; j <= 1; ++j)
-      for (int i = 0; i <= 4; ++i) {
-        const Vec3 p = grid.node_position(i, j, k);
-        below_x[grid.node_id(i, j, k)] = p.x() - 0.6;
-        below_z[grid.node_id(i, j, k)] = p.z() - 0.6;
-      }
-  const std::vector<GridField> fields = {field_from_corner_values(grid, below_x),
-                                         field_from_corner_values(grid, below_z)};
+  const std::vector<GridField> fields = {
+      field_at_nodes(grid, [](const Vec3& p) { return p.x() - 0.6; }),
+      field_at_nodes(grid, [](const Vec3& p) { return p.z() - 0.6; })};
   const std::vector<SideField> sides = {{{0, 1}}};
   const CellLabels labels = label_cells(grid, fields, sides, Keep::kOutside);
   CHECK(labels.relabelled == 0);
@@ -197,6 +201,43 @@ TEST_CASE("cut steps: a non-manifold vertex is repaired") {
     CHECK(kept > 0);
     CHECK(kept < 8);
   }
+}
+
+TEST_CASE("cut steps: cells on opposite sides of two crossing sheets share no face") {
+  // Sheet a: z = 2 + 1.5 (x - 2), behind it a < 0; sheet b: x = 2, behind it x < 2. They cross
+  // at x = z = 2. By their centres the cells (1, 2) and (2, 2) (x, z) are behind b only and
+  // behind a only, and so are (1, 1) and (2, 1): each pair shares a face that would lie on
+  // both sheets. Of the moves that undo a pair, the one across the sheet nearest a centre:
+  // sheet a is 0.25 (in value) from the centres of (2, 2) and (1, 1), b is 0.5 from all.
+  const GridSpec grid = grid_spec(Box{Vec3(0, 0, 0), Vec3(4, 1, 4)}, 4, 1, 4).value();
+  const std::vector<GridField> fields = {
+      field_at_nodes(grid, [](const Vec3& p) { return p.z() - 2 - 1.5 * (p.x() - 2); }),
+      field_at_nodes(grid, [](const Vec3& p) { return p.x() - 2; })};
+  const std::vector<SideField> sides = {{{0}}, {{1}}};
+  const uint8_t behind_a = 1, behind_b = 2;
+  auto code_at = [&](const CellLabels& labels, int i, int k) {
+    return labels.code[grid.cell_id(i, 0, k)];
+  };
+  // With one sheet at a time the labels are the centres' sides, left as they are.
+  const CellLabels only_b = label_cells(grid, fields, {{{1}}}, Keep::kAll);
+  CHECK(only_b.relabelled == 0);
+  const CellLabels labels = label_cells(grid, fields, sides, Keep::kAll);
+  CHECK(labels.unresolved == 0);
+  CHECK(labels.relabelled == 2);
+  CHECK(code_at(labels, 2, 2) == 0);                      // was behind a only
+  CHECK(code_at(labels, 1, 1) == (behind_a | behind_b));  // was behind b only
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 4; ++i) {
+      INFO("cell " << i << ", " << k);
+      if (i + 1 < 4) {
+        const uint8_t differ = code_at(labels, i, k) ^ code_at(labels, i + 1, k);
+        CHECK(differ != (behind_a | behind_b));
+      }
+      if (k + 1 < 4) {
+        const uint8_t differ = code_at(labels, i, k) ^ code_at(labels, i, k + 1);
+        CHECK(differ != (behind_a | behind_b));
+      }
+    }
 }
 
 TEST_CASE("cut steps: a buffer layer over a 2x2 patch") {

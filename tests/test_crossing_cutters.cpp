@@ -1,0 +1,43 @@
+// Cutters that cross each other: four regions meet along the curve where they cross.
+#include <catch2/catch.hpp>
+
+#include "core/cut.h"
+#include "core/mesh_volume.h"
+#include "surface_builders.h"
+
+using namespace hexcut;
+using Approx = Catch::Detail::Approx;
+
+TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
+  // Sheet a: z = 0.05 + 0.2 x + 0.1 y (normal up, behind it below); sheet b: x = -0.03 +
+  // 0.25 z - 0.15 y (normal +x, behind it x less). Both stay inside the block [-0.5, 0.5]^3,
+  // so the part below a has the volume 0.5 + 0.05 (its mean height) and the part behind b
+  // 0.5 - 0.03. Above a and in front of b, the block's clipped polytope has the volume
+  // 0.181586 (VTK's vtkClipClosedSurface and vtkMassProperties); the other three follow.
+  TriSurface a = test::z_sheet(0.05, 0.8, 8), b = test::z_sheet(0, 0.8, 8);
+  for (Vec3& p : a.vertices) p.z() += 0.2 * p.x() + 0.1 * p.y();
+  for (Vec3& p : b.vertices) p = Vec3(-0.03 + 0.25 * p.y() - 0.15 * p.x(), p.x(), p.y());
+  a.name = "a";
+  b.name = "b";
+  const double neither = 0.181586, behind_b_only = 0.45 - neither;
+  const double behind_both = 0.47 - behind_b_only, behind_a_only = 0.55 - behind_both;
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 24;
+  options.keep = Keep::kAll;
+  Result<CutResult> result = cut({a, b}, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  // Where the two staircases of cell faces touched, a face lay on both planes and folded flat
+  // onto their crossing line: INVALID after three meshings (0.30 at 12 to 20 cells) until the
+  // labels kept regions that differ on both sides from sharing a face.
+  CHECK(r.check.valid());
+  CHECK(r.stats.meshings == 1);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.35);
+  const auto volumes = region_volumes(r.mesh);
+  REQUIRE(volumes.size() == 4);
+  CHECK(volumes.at(0) == Approx(neither).epsilon(5e-3));
+  CHECK(volumes.at(1) == Approx(behind_a_only).epsilon(5e-3));
+  CHECK(volumes.at(2) == Approx(behind_b_only).epsilon(5e-3));
+  CHECK(volumes.at(3) == Approx(behind_both).epsilon(5e-3));
+}
