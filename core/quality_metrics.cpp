@@ -10,8 +10,10 @@ namespace hexcut {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// An edge shorter than this times the longest edge has collapsed (far above round-off).
-constexpr double kCollapsedEdge = 1e-12;
+// An edge shorter than this times the longest edge has collapsed: no usable hex is that thin,
+// and up to 500 cells along the box it takes in the nodes that the mesh check calls
+// coincident (within 1e-9 of the box diagonal).
+constexpr double kCollapsedEdge = 1e-6;
 
 }  // namespace
 

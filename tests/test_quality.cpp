@@ -112,6 +112,21 @@ TEST_CASE("quality: a corner flat to within 1e-6 is degenerate, not a tiny posit
   CHECK(poor.scaled_jacobian == Approx(1e-5).epsilon(1e-3));
 }
 
+TEST_CASE("quality: an edge a millionth of its hex's longest has collapsed") {
+  // Such a hex is degenerate, so that the smoothing's repairs see it: Newton sweeps that slid
+  // two curve nodes together left hexes valid by their corners' Jacobians, with nodes that the
+  // mesh check called coincident.
+  auto shortened = [](double length) {
+    HexCorners c = unit_cube();
+    c[1] = c[0] + Vec3(length, 0, 0);
+    return c;
+  };
+  CHECK(hex_validity(shortened(1e-7)).degenerate);
+  const HexQuality poor = hex_quality(shortened(1e-5));
+  CHECK_FALSE(poor.degenerate);
+  CHECK_FALSE(poor.inverted());
+}
+
 TEST_CASE("quality: scaled and rotated cubes keep scaled Jacobian 1") {
   const Eigen::Matrix3d rotation =
       (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())).toRotationMatrix();
