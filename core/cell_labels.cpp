@@ -94,33 +94,9 @@ class Repairer {
       work.pop_back();
       for (const int32_t d : face_neighbours(c)) {
         if (d < 0 || !crossed_contact(code_[c], code_[d])) continue;
-        const uint8_t differ = code_[c] ^ code_[d];
         int32_t best_cell = -1;
         uint8_t best_code = 0;
-        int fewest = 7;
-        float nearest = INFINITY;
-        for (const int32_t x : {c, d}) {
-          if (moved[x]) continue;
-          const int before = crossed_contacts(x, code_[x]);
-          // Across one field, or onto the other cell's side of all of them.
-          for (int f = 0; f <= kMaxSideFields; ++f) {
-            const uint8_t across = f < kMaxSideFields ? static_cast<uint8_t>(1 << f) : differ;
-            if (!(differ & across) || (f == kMaxSideFields && (differ & (differ - 1)) == 0))
-              continue;
-            float distance = 0;
-            for (int g = 0; g < kMaxSideFields; ++g)
-              if (across & (1 << g)) distance += side_distance_[g * cells + x];
-            const uint8_t code = code_[x] ^ across;
-            const int after = crossed_contacts(x, code);
-            if (after > before || after > fewest || (after == fewest && distance >= nearest))
-              continue;
-            fewest = after;
-            nearest = distance;
-            best_cell = x;
-            best_code = code;
-          }
-        }
-        if (best_cell < 0) continue;
+        if (!separating_move(c, d, moved, best_cell, best_code)) continue;
         code_[best_cell] = best_code;
         moved[best_cell] = 1;
         ++relabelled;
@@ -163,6 +139,38 @@ class Repairer {
   }
 
  private:
+  // Of the moves that undo the crossed contact of face neighbours c and d (one of them, not
+  // moved yet, across fields they differ in), the one separate_crossed_contacts takes: in
+  // `cell` and `code`; false where every move would leave more contacts around its cell.
+  bool separating_move(int32_t c, int32_t d, const std::vector<uint8_t>& moved, int32_t& cell,
+                       uint8_t& code) const {
+    const size_t cells = code_.size();
+    const uint8_t differ = code_[c] ^ code_[d];
+    cell = -1;
+    int fewest = 7;
+    float nearest = INFINITY;
+    for (const int32_t x : {c, d}) {
+      if (moved[x]) continue;
+      const int before = crossed_contacts(x, code_[x]);
+      // Across one field, or onto the other cell's side of all of them.
+      for (int f = 0; f <= kMaxSideFields; ++f) {
+        const uint8_t across = f < kMaxSideFields ? static_cast<uint8_t>(1 << f) : differ;
+        if (!(differ & across) || (f == kMaxSideFields && (differ & (differ - 1)) == 0)) continue;
+        float distance = 0;
+        for (int g = 0; g < kMaxSideFields; ++g)
+          if (across & (1 << g)) distance += side_distance_[g * cells + x];
+        const uint8_t moved_code = code_[x] ^ across;
+        const int after = crossed_contacts(x, moved_code);
+        if (after > before || after > fewest || (after == fewest && distance >= nearest)) continue;
+        fewest = after;
+        nearest = distance;
+        cell = x;
+        code = moved_code;
+      }
+    }
+    return cell >= 0;
+  }
+
   // Whether two face neighbours with these codes touch across two or more side fields where
   // it matters: one of them is kept.
   bool crossed_contact(uint8_t a, uint8_t b) const {

@@ -1,6 +1,7 @@
 // Which side of the cutting surfaces each grid cell is on, repaired until every kept region
-// is a manifold solid. Deciding per cell (not per node as the paper does) avoids the conflict
-// where a node is in the minority for one hex and in the majority for its neighbour.
+// is a manifold solid and, where cutters cross, no two cells on opposite sides of two of them
+// share a face. Deciding per cell (not per node as the paper does) avoids the conflict where a
+// node is in the minority for one hex and in the majority for its neighbour.
 #pragma once
 
 #include <cstdint>
