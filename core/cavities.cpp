@@ -6,14 +6,7 @@
 #include "core/surface_query.h"
 
 namespace hexcut {
-namespace {
-
-bool within(const Box& inner, const Box& outer) {
-  return (inner.lo.array() >= outer.lo.array()).all() &&
-         (inner.hi.array() <= outer.hi.array()).all();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 double signed_volume(const std::vector<Vec3>& vertices,
                      const std::vector<std::array<int32_t, 3>>& triangles) {
@@ -47,7 +40,7 @@ std::vector<SurfaceWinding> surface_windings(const std::vector<const TriSurface*
     w.inward = true;
     const Vec3& probe = surfaces[i]->vertices[0];
     for (size_t j = 0; j < n; ++j) {
-      if (!(volume[j] > 0) || !within(box[i], box[j])) continue;
+      if (!(volume[j] > 0) || !(box[j].contains(box[i].lo) && box[j].contains(box[i].hi))) continue;
       if (w.host >= 0 && volume[j] >= volume[w.host]) continue;  // not the innermost
       if (winding_number(*surfaces[j], probe) > 0.5) w.host = static_cast<int32_t>(j);
     }

@@ -65,7 +65,7 @@ class Repairer {
     for (int32_t c = 0; c < static_cast<int32_t>(code_.size()); ++c) {
       std::array<uint8_t, 6> other{};
       int count = 0;
-      for (const int32_t d : face_neighbours(c))
+      for (const int32_t d : grid_.cells_sharing_a_face(c))
         if (d >= 0 && code_[d] != code_[c]) other[count++] = code_[d];
       if (count < 5) continue;
       std::sort(other.begin(), other.begin() + count);
@@ -92,7 +92,7 @@ class Repairer {
     while (!work.empty()) {
       const int32_t c = work.back();
       work.pop_back();
-      for (const int32_t d : face_neighbours(c)) {
+      for (const int32_t d : grid_.cells_sharing_a_face(c)) {
         if (d < 0 || !crossed_contact(code_[c], code_[d])) continue;
         int32_t best_cell = -1;
         uint8_t best_code = 0;
@@ -100,7 +100,7 @@ class Repairer {
         code_[best_cell] = best_code;
         moved[best_cell] = 1;
         ++relabelled;
-        for (const int32_t e : face_neighbours(best_cell))
+        for (const int32_t e : grid_.cells_sharing_a_face(best_cell))
           if (e >= 0 && crossed_contact(code_[best_cell], code_[e])) work.push_back(e);
         if (best_cell == c) break;
       }
@@ -130,8 +130,7 @@ class Repairer {
       code_[cell] = new_code;
       frozen_[cell] = 1;
       ++relabelled;
-      const int32_t ci = cell % grid_.nx, cj = (cell / grid_.nx) % grid_.ny,
-                    ck = cell / (grid_.nx * grid_.ny);
+      const auto [ci, cj, ck] = grid_.cell_ijk(cell);
       for (int o = 0; o < 8; ++o)
         work.push_back(grid_.node_id(ci + (o & 1), cj + ((o >> 1) & 1), ck + ((o >> 2) & 1)));
     }
@@ -181,23 +180,9 @@ class Repairer {
   // The crossed contacts cell c would have with code `code`.
   int crossed_contacts(int32_t c, uint8_t code) const {
     int count = 0;
-    for (const int32_t d : face_neighbours(c)) count += d >= 0 && crossed_contact(code, code_[d]);
+    for (const int32_t d : grid_.cells_sharing_a_face(c))
+      count += d >= 0 && crossed_contact(code, code_[d]);
     return count;
-  }
-
-  // The six cells that share a face with c (-1 beyond the box).
-  std::array<int32_t, 6> face_neighbours(int32_t c) const {
-    const int32_t ijk[3] = {c % grid_.nx, (c / grid_.nx) % grid_.ny, c / (grid_.nx * grid_.ny)};
-    const int32_t n[3] = {grid_.nx, grid_.ny, grid_.nz};
-    std::array<int32_t, 6> around{};
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side = 0; side < 2; ++side) {
-        int32_t q[3] = {ijk[0], ijk[1], ijk[2]};
-        q[axis] += side ? 1 : -1;
-        around[2 * axis + side] =
-            q[axis] < 0 || q[axis] >= n[axis] ? -1 : grid_.cell_id(q[0], q[1], q[2]);
-      }
-    return around;
   }
 
   bool block_ok(const std::array<int32_t, 8>& cells) const {

@@ -131,8 +131,7 @@ class Fitter {
 
  private:
   int32_t cell_node(int32_t cell, int corner) const {
-    const int32_t i = cell % grid_.nx, j = (cell / grid_.nx) % grid_.ny,
-                  k = cell / (grid_.nx * grid_.ny);
+    const auto [i, j, k] = grid_.cell_ijk(cell);
     return grid_.node_id(i, j, k) + corner_offset_[corner];
   }
 

@@ -25,6 +25,10 @@ struct GridSpec {
   std::array<int32_t, 3> node_ijk(int32_t node) const {
     return {node % (nx + 1), (node / (nx + 1)) % (ny + 1), node / ((nx + 1) * (ny + 1))};
   }
+  // The (i, j, k) of a cell id: the inverse of cell_id.
+  std::array<int32_t, 3> cell_ijk(int32_t cell) const {
+    return {cell % nx, (cell / nx) % ny, cell / (nx * ny)};
+  }
   Vec3 node_position(int32_t i, int32_t j, int32_t k) const;
   // The cells that have node (i, j, k) as a corner, by octant o = dx + 2 dy + 4 dz: the cell
   // (i - 1 + dx, j - 1 + dy, k - 1 + dz), or -1 beyond the grid.
@@ -36,6 +40,20 @@ struct GridSpec {
       cells[o] = inside ? cell_id(ci, cj, ck) : -1;
     }
     return cells;
+  }
+  // The cells that share a face with `cell`, by axis and side (-x, +x, -y, +y, -z, +z), or -1
+  // beyond the grid.
+  std::array<int32_t, 6> cells_sharing_a_face(int32_t cell) const {
+    const std::array<int32_t, 3> ijk = cell_ijk(cell), n = {nx, ny, nz};
+    std::array<int32_t, 6> around;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        std::array<int32_t, 3> q = ijk;
+        q[axis] += side ? 1 : -1;
+        around[2 * axis + side] =
+            q[axis] < 0 || q[axis] >= n[axis] ? -1 : cell_id(q[0], q[1], q[2]);
+      }
+    return around;
   }
   // Node-id offsets of a cell's corners (VTK order) from its first one, node_id(i, j, k).
   std::array<int32_t, 8> cell_corner_offsets() const {
