@@ -136,6 +136,7 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
     smooth.retry_other_sweeps = false;
     part.stats.smoothed_nodes = s.band_nodes;
     part.stats.smoothing_passes = s.passes;
+    part.nearly_flat = s.worst_quality < kNearlyFlat * kNearlyFlat * kNearlyFlat;
     part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
                                               smooth, in.report, part.stats, part.warnings);
   }
@@ -172,7 +173,7 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
   constexpr double kMeshAgainBelow = 0.2;
-  if (!kept.had_bad_hexes) return true;
+  if (!kept.had_bad_hexes && !kept.nearly_flat) return true;
   double best = grade(kept.fitted.mesh);
   const int32_t sweeps_given = in.options.smooth_iterations;
   std::string note = "smoothing with " + std::to_string(sweeps_given) +

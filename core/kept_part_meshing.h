@@ -19,12 +19,16 @@
 
 namespace hexcut {
 
+// A hex whose scaled Jacobian or shape is below this is nearly flat (see mesh_again_if_poor).
+inline constexpr double kNearlyFlat = 0.1;
+
 // The kept part as one meshing left it.
 struct KeptPart {
   FittedMesh fitted;  // the hexes kept, smoothed
   CutStats stats;
   std::vector<std::string> warnings;
   bool had_bad_hexes = false;  // after the smoothing, before the releases (either side)
+  bool nearly_flat = false;    // the smoothing left a hex below kNearlyFlat (either side)
 };
 
 // What every meshing of the kept part works from.
@@ -50,7 +54,9 @@ KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
 // hexes that only their nodes let go of the surface could mend, is often better with another
 // number of Laplacian sweeps (the two cylinders at 19 cells with a notch that the cell labels
 // then cut along their curve: kept whole INVALID with 20, valid with 5, 10, 15, 25, 30 or 40,
-// 0.40 at 30; their inside 0.048 with 20, 0.41 with 30). Such a
+// 0.40 at 30; their inside 0.048 with 20, 0.41 with 30), and so is a valid one with a nearly
+// flat hex (the wavy sheet through the sphere at 24 cells, both sides kept: 0.001 with 20,
+// 0.167 with 10, where a few nodes let go of the surface by up to 0.25 cells). Such a
 // `kept` part is meshed again, its cutters classified anew (their fields are gone once
 // fitted), with 1.5 times the sweeps, then half, until one is above kMeshAgainBelow; the best
 // by the worst hex is kept, with a warning that gives each result. False when cancelled.

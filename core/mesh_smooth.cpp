@@ -142,6 +142,7 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   }
   if (redone) restore(best, best_constraints);
   stats.optimised_nodes = best_optimised;
+  stats.worst_quality = best_worst;
   return stats;
 }
 

@@ -44,6 +44,9 @@ struct SmoothStats {
   int64_t band_nodes = 0;
   int64_t optimised_nodes = 0;
   int64_t passes = 0;  // how many smoothings from the fitted mesh were run (see smooth_mesh)
+  // The least quality of the hexes around the band in the result kept (see
+  // core/smooth_quality.h): the lower of scaled Jacobian and shape, cubed.
+  double worst_quality = INFINITY;
 };
 
 // `constraints` change where a node that slid inside another cutter of its union is put on

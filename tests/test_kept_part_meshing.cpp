@@ -7,6 +7,7 @@
 #include "core/kept_part_meshing.h"
 #include "core/mesh_check.h"
 #include "core/mesh_volume.h"
+#include "core/quality_metrics.h"
 #include "core/surface_query.h"
 #include "surface_builders.h"
 
@@ -88,10 +89,12 @@ CutOptions block_options(double lo, double side, int64_t cells, Keep keep) {
 
 }  // namespace
 
-TEST_CASE("kept part: a part left with an inverted hex is meshed again with more sweeps") {
-  // The two cylinders in the paper's block at 19 cells, both sides kept, were such a part (20
-  // Laplacian sweeps left flat hexes at a notch that the cell labels cut along the curve where
-  // they meet) until the labels of unions were mended.
+TEST_CASE("kept part: a part left with an inverted or nearly flat hex is meshed again") {
+  // The two cylinders in the paper's block at 19 cells, both sides kept, were a part left with
+  // an inverted hex (20 Laplacian sweeps left flat hexes at a notch that the cell labels cut
+  // along the curve where they meet) until the labels of unions were mended; the wavy sheet
+  // through the sphere at 24 cells, inside both, one left valid with a hex at 0.020 (0.167
+  // with 10 sweeps).
   auto set = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/two_cylinders.glb");
   REQUIRE(set.ok());
   Meshing m(set->surfaces, block_options(-0.5, 1, 19, Keep::kAll));
@@ -99,19 +102,40 @@ TEST_CASE("kept part: a part left with an inverted hex is meshed again with more
   REQUIRE(m.meshings == 1);
   REQUIRE(check_mesh(kept.fitted.mesh).valid());
   REQUIRE_FALSE(kept.had_bad_hexes);
+  REQUIRE_FALSE(kept.nearly_flat);
   // Untouched, a part without bad hexes is left as it is.
   REQUIRE(mesh_again_if_poor(m.in, false, m.classify_again, m.so_far, kept, m.meshings));
   CHECK(m.meshings == 1);
 
-  invert_first_hex(kept);
+  const std::string note =
+      "smoothing with 20 Laplacian sweeps left inverted or flat hexes (in the end ";
+  std::string start;  // of the warning
+  SECTION("inverted") {
+    invert_first_hex(kept);
+    start = note + "INVALID); meshed again with 30: worst scaled Jacobian 0.";
+  }
+  SECTION("nearly flat") {
+    // The box corner pushed almost onto the plane of its three edge neighbours: the only hex
+    // of that node nearly flat, still valid.
+    HexMesh& mesh = kept.fitted.mesh;
+    int32_t h = 0;
+    while (h < mesh.num_hexes() && mesh.node(mesh.hex(h)[0]) != Vec3::Constant(-0.5)) ++h;
+    REQUIRE(h < mesh.num_hexes());
+    const int32_t* hex = mesh.hex(h);
+    const Vec3 across = (mesh.node(hex[1]) + mesh.node(hex[3]) + mesh.node(hex[4])) / 3;
+    mesh.set_node(hex[0], across + 0.05 * (mesh.node(hex[0]) - across));
+    const HexQuality flat = hex_quality(mesh.corners(h));
+    REQUIRE(check_mesh(mesh).valid());
+    REQUIRE(flat.scaled_jacobian > 0);
+    REQUIRE(flat.scaled_jacobian < kNearlyFlat);
+    kept.nearly_flat = true;
+    start = note + "worst scaled Jacobian 0.0";
+  }
   REQUIRE(mesh_again_if_poor(m.in, false, m.classify_again, m.so_far, kept, m.meshings));
-  // Meshed again with 30 sweeps, which is valid: the one with 10 is not tried.
+  // Meshed again with 30 sweeps, above kMeshAgainBelow: the one with 10 is not tried.
   CHECK(m.meshings == 2);
   CHECK(check_mesh(kept.fitted.mesh).valid());
-  CHECK(has_warning_starting(kept,
-                             "smoothing with 20 Laplacian sweeps left inverted or flat hexes (in "
-                             "the end INVALID); meshed again with 30: worst scaled Jacobian 0.",
-                             ", kept"));
+  CHECK(has_warning_starting(kept, start, ", kept"));
 }
 
 TEST_CASE("kept part: a part left invalid is meshed again with crease capture at sharp edges") {
