@@ -103,9 +103,11 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   const CellLabels labels = label_cells(in.grid, fields, in.sides, mesh_keep, &in.cutters);
   part.stats.relabelled_cells = labels.relabelled;
   part.stats.nonmanifold_vertices = labels.unresolved;
-  if (labels.unresolved > 0)
+  if (!part.can_be_valid())
     part.warnings.push_back(std::to_string(labels.unresolved) +
-                            " grid vertices stay non-manifold after the repair");
+                            " grid vertices stay non-manifold after the repair: the mesh is "
+                            "invalid there, which no smoothing mends (smoothed once, not meshed "
+                            "again)");
   in.clock.end("label");
 
   if (!in.report("move", 0)) return part;
@@ -129,7 +131,8 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
     // after the surfaces let go they mended no tangle (the elephant at 42 to 120 cells: every
     // minimum the same but at 54 cells, 0.238 -> 0.212) and doubled the time of those cuts (51
     // cells: 28 -> 52 s).
-    smooth.retry_other_sweeps = mesh_keep == in.options.keep;
+    smooth.retry_other_sweeps = mesh_keep == in.options.keep && part.can_be_valid();
+    if (!part.can_be_valid()) smooth.redo_below = -INFINITY;  // never redone
     const SmoothStats s = smooth_mesh(part.fitted.mesh, part.fitted.constraints, in.projection,
                                       in.unions, in.grid.box, smooth, in.report);
     if (in.cancelled) return part;
@@ -137,8 +140,9 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
     part.stats.smoothed_nodes = s.band_nodes;
     part.stats.smoothing_passes = s.passes;
     part.nearly_flat = s.worst_quality < kNearlyFlat * kNearlyFlat * kNearlyFlat;
-    part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
-                                              smooth, in.report, part.stats, part.warnings);
+    if (part.can_be_valid())
+      part.had_bad_hexes = release_and_resmooth(part.fitted, in.projection, in.unions, in.grid,
+                                                smooth, in.report, part.stats, part.warnings);
   }
   if (mesh_keep != in.options.keep) remove_unkept_hexes(part.fitted, in.options.keep);
   part.stats.buffer_hexes = part.fitted.buffer_hexes;
@@ -173,7 +177,7 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
   constexpr double kMeshAgainBelow = 0.2;
-  if (!kept.had_bad_hexes && !kept.nearly_flat) return true;
+  if ((!kept.had_bad_hexes && !kept.nearly_flat) || !kept.can_be_valid()) return true;
   double best = grade(kept.fitted.mesh);
   const int32_t sweeps_given = in.options.smooth_iterations;
   std::string note = "smoothing with " + std::to_string(sweeps_given) +
@@ -206,7 +210,8 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
 bool mesh_with_creases_if_invalid(const MeshingInputs& in, const std::vector<TriSurface>& surfaces,
                                   const std::function<std::vector<GridField>()>& classify,
                                   const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
-  if (!kept.had_bad_hexes || in.options.crease_degrees < 180 || in.options.smooth_iterations == 0)
+  if (!kept.had_bad_hexes || !kept.can_be_valid() || in.options.crease_degrees < 180 ||
+      in.options.smooth_iterations == 0)
     return true;
   const bool sharp = std::any_of(surfaces.begin(), surfaces.end(), [&](const TriSurface& s) {
     return has_crease_in(s, in.grid.box, kFallbackCreaseDegrees, CreaseBend::kEither);

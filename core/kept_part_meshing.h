@@ -29,6 +29,9 @@ struct KeptPart {
   std::vector<std::string> warnings;
   bool had_bad_hexes = false;  // after the smoothing, before the releases (either side)
   bool nearly_flat = false;    // the smoothing left a hex below kNearlyFlat (either side)
+  // Where the cell labels stay non-manifold, so does the boundary of a kept region: no
+  // smoothing, release or other sweep count makes such a part valid (the labels are the same).
+  bool can_be_valid() const { return stats.nonmanifold_vertices == 0; }
 };
 
 // What every meshing of the kept part works from.

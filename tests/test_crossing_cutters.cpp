@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/cut.h"
+#include "core/cutter_io.h"
 #include "core/mesh_volume.h"
 #include "surface_builders.h"
 
@@ -40,4 +41,32 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   CHECK(volumes.at(1) == Approx(behind_a_only).epsilon(5e-3));
   CHECK(volumes.at(2) == Approx(behind_b_only).epsilon(5e-3));
   CHECK(volumes.at(3) == Approx(behind_both).epsilon(5e-3));
+}
+
+TEST_CASE("crossing cutters: labels left non-manifold give an invalid mesh at once") {
+  // The wavy sheet through the tilted torus at 20 cells, both sides kept: where the sheet
+  // meets the tube at a shallow angle, the repair leaves 6 grid vertices non-manifold, so a
+  // region's boundary is not manifold there whatever the smoothing does. The cut reports that
+  // after one smoothing (2.9 s; it took 43 s of redos, releases and two meshings more, all
+  // INVALID).
+  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
+  auto torus = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/torus.glb");
+  REQUIRE(sheet.ok());
+  REQUIRE(torus.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 20;
+  options.keep = Keep::kAll;
+  Result<CutResult> result = cut({sheet->surfaces[0], torus->surfaces[0]}, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.stats.nonmanifold_vertices == 6);
+  CHECK_FALSE(r.check.valid());
+  CHECK(r.check.find("nonmanifold_boundary_edge"));
+  CHECK(r.stats.meshings == 1);
+  CHECK(r.stats.smoothing_passes == 1);
+  REQUIRE(r.warnings.size() == 1);
+  CHECK(r.warnings[0] ==
+        "6 grid vertices stay non-manifold after the repair: the mesh is invalid there, which no "
+        "smoothing mends (smoothed once, not meshed again)");
 }
