@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace hexcut {
 namespace {
@@ -38,16 +39,17 @@ std::vector<uint8_t> manifold_table() {
   return table;
 }
 
-// More than any distance of a centre to a surface.
-constexpr double kCrossedContactCost = 1e30;
+// How often the vertex repair may flip one cell where flipping each once is not enough.
+constexpr int kMaxFlips = 5;
 
 class Repairer {
  public:
   // `side_distance[f * cells + c]`: how far cell c's centre is from side field f (only with
   // two or more side fields).
   Repairer(const GridSpec& grid, std::vector<uint8_t>& code, const std::vector<float>& cost,
-           const std::vector<float>& side_distance, Keep keep)
-      : grid_(grid),
+           const std::vector<float>& side_distance, Keep keep, int max_flips)
+      : max_flips_(max_flips),
+        grid_(grid),
         code_(code),
         cost_(cost),
         side_distance_(side_distance),
@@ -55,7 +57,7 @@ class Repairer {
         kept_regions_apart_(keep == Keep::kAll ||
                             (keep == Keep::kInside && !side_distance.empty())),
         table_(manifold_table()),
-        frozen_(code.size(), 0) {}
+        flips_(code.size(), 0) {}
 
   int64_t relabelled = 0;
 
@@ -108,7 +110,7 @@ class Repairer {
   }
 
   // Flips cells until every grid vertex is manifold for the kept regions; each cell flips at
-  // most once, so this terminates. Returns the number of vertices left non-manifold.
+  // most max_flips_ times, so this terminates. Returns the number of vertices left non-manifold.
   int64_t make_manifold() {
     std::vector<int32_t> work;
     for (int32_t k = 0; k <= grid_.nz; ++k)
@@ -128,7 +130,7 @@ class Repairer {
         continue;
       }
       code_[cell] = new_code;
-      frozen_[cell] = 1;
+      ++flips_[cell];
       ++relabelled;
       const auto [ci, cj, ck] = grid_.cell_ijk(cell);
       for (int o = 0; o < 8; ++o)
@@ -212,16 +214,20 @@ class Repairer {
   }
 
   // The cheapest flip (lowest |side value|: the cell the surface passes closest to its
-  // centre) that makes this block manifold; failing that, the cheapest flip at all.
+  // centre) that makes this block manifold; failing that, the cheapest flip at all of a cell
+  // not flipped yet. Of the flips that mend the block, one that puts the cell in crossed
+  // contact with a neighbour (see separate_crossed_contacts) comes after every one that does
+  // not, and a cell flipped before after every cell that was not.
   bool choose_flip(int32_t i, int32_t j, int32_t k, int32_t& best_cell, uint8_t& best_code) {
     const std::array<int32_t, 8> cells = grid_.cells_around_node(i, j, k);
-    double best_fixing = INFINITY, best_any = INFINITY;
+    std::pair<int, double> best_fixing{3, INFINITY};  // (rank, side value)
+    double best_any = INFINITY;
     int32_t any_cell = -1;
     uint8_t any_code = 0;
     best_cell = -1;
     for (int o = 0; o < 8; ++o) {
       const int32_t c = cells[o];
-      if (c < 0 || frozen_[c]) continue;
+      if (c < 0 || flips_[c] >= max_flips_) continue;
       for (int p = 0; p < 8; ++p) {
         if (cells[p] < 0 || code_[cells[p]] == code_[c]) continue;
         const uint8_t old = code_[c];
@@ -229,16 +235,15 @@ class Repairer {
         const bool fixes = block_ok(cells);
         const uint8_t candidate = code_[c];
         code_[c] = old;
-        // A flip that puts the cell in crossed contact with a neighbour costs more than any
-        // that does not (see separate_crossed_contacts).
-        const double cost =
-            cost_[c] +
-            (crossed_contacts(c, candidate) > crossed_contacts(c, old) ? kCrossedContactCost : 0.0);
+        const int rank = (flips_[c] > 0 ? 2 : 0) +
+                         (crossed_contacts(c, candidate) > crossed_contacts(c, old) ? 1 : 0);
+        const std::pair<int, double> cost{rank, cost_[c]};
         if (fixes && cost < best_fixing) {
           best_fixing = cost;
           best_cell = c;
           best_code = candidate;
         }
+        if (flips_[c] > 0) continue;
         if (cost_[c] < best_any) {
           best_any = cost_[c];
           any_cell = c;
@@ -253,6 +258,7 @@ class Repairer {
     return best_cell >= 0;
   }
 
+  const int max_flips_;
   const GridSpec& grid_;
   std::vector<uint8_t>& code_;
   const std::vector<float>& cost_;
@@ -262,7 +268,7 @@ class Repairer {
   // both sides, or the inside of two side fields or more.
   bool kept_regions_apart_;
   std::vector<uint8_t> table_;
-  std::vector<uint8_t> frozen_;
+  std::vector<uint8_t> flips_;  // per cell: how often the vertex repair flipped it
 };
 
 // The side field at the centre of the cell whose first corner is n0: the least over its
@@ -320,15 +326,29 @@ CellLabels label_cells(const GridSpec& grid, const std::vector<GridField>& field
             side_distance[f * num_cells + c] = static_cast<float>(std::abs(centre));
         }
   }
-  Repairer repair(grid, labels.code, cost, side_distance, keep);
-  for (int round = 0; round < 8; ++round) {
-    const int64_t before = repair.relabelled;
-    repair.flatten_bumps();
-    repair.separate_crossed_contacts();
-    labels.unresolved = repair.make_manifold();
-    if (repair.relabelled == before) break;
+  auto repair = [&](int max_flips) {
+    Repairer repairer(grid, labels.code, cost, side_distance, keep, max_flips);
+    for (int round = 0; round < 8; ++round) {
+      const int64_t before = repairer.relabelled;
+      repairer.flatten_bumps();
+      repairer.separate_crossed_contacts();
+      labels.unresolved = repairer.make_manifold();
+      if (repairer.relabelled == before) break;
+    }
+    labels.relabelled = repairer.relabelled;
+  };
+  // Each cell flipped once by the vertex repair mends every cut but where a sheet crosses a
+  // solid at a shallow angle: the wedge between them is thinner than a cell near their curve,
+  // and vertices stayed non-manifold (the wavy sheet through the torus, both sides kept: 6 at
+  // 20 cells, 128 at 24, 314 at 40). There the repair starts again from the cells' sides,
+  // flipping a cell up to kMaxFlips times (none left). Only there: elsewhere the repair that
+  // succeeded is kept (another path through the flips changes cuts that it mended).
+  const std::vector<uint8_t> unrepaired = labels.code;
+  repair(1);
+  if (labels.unresolved > 0) {
+    labels.code = unrepaired;
+    repair(kMaxFlips);
   }
-  labels.relabelled = repair.relabelled;
   return labels;
 }
 

@@ -43,30 +43,30 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   CHECK(volumes.at(3) == Approx(behind_both).epsilon(5e-3));
 }
 
-TEST_CASE("crossing cutters: labels left non-manifold give an invalid mesh at once") {
-  // The wavy sheet through the tilted torus at 20 cells, both sides kept: where the sheet
-  // meets the tube at a shallow angle, the repair leaves 6 grid vertices non-manifold, so a
-  // region's boundary is not manifold there whatever the smoothing does. The cut reports that
-  // after one smoothing (2.9 s; it took 43 s of redos, releases and two meshings more, all
-  // INVALID).
+TEST_CASE("crossing cutters: a sheet through a solid at a shallow angle is labelled manifold") {
+  // The wavy sheet through the tilted torus, both sides kept: where the sheet meets the tube
+  // at a shallow angle the wedge between them is thinner than a cell, and flipping each cell
+  // once left grid vertices non-manifold (6 at 20 cells, 128 at 24, 314 at 40), so a region's
+  // boundary was not manifold there whatever the smoothing did. Unsmoothed, the mesh has
+  // the hexes that snapping inverts, but no face in three hexes and no non-manifold edge.
   auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
   auto torus = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/torus.glb");
   REQUIRE(sheet.ok());
   REQUIRE(torus.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 20;
-  options.keep = Keep::kAll;
-  Result<CutResult> result = cut({sheet->surfaces[0], torus->surfaces[0]}, options);
-  REQUIRE(result.ok());
-  const CutResult& r = result.value();
-  CHECK(r.stats.nonmanifold_vertices == 6);
-  CHECK_FALSE(r.check.valid());
-  CHECK(r.check.find("nonmanifold_boundary_edge"));
-  CHECK(r.stats.meshings == 1);
-  CHECK(r.stats.smoothing_passes == 1);
-  REQUIRE(r.warnings.size() == 1);
-  CHECK(r.warnings[0] ==
-        "6 grid vertices stay non-manifold after the repair: the mesh is invalid there, which no "
-        "smoothing mends (smoothed once, not meshed again)");
+  for (const int64_t cells : {20, 24, 40}) {
+    CAPTURE(cells);
+    CutOptions options;
+    options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+    options.cells = cells;
+    options.keep = Keep::kAll;
+    options.smooth_iterations = 0;
+    Result<CutResult> result = cut({sheet->surfaces[0], torus->surfaces[0]}, options);
+    REQUIRE(result.ok());
+    const CutResult& r = result.value();
+    CHECK(r.stats.nonmanifold_vertices == 0);
+    CHECK(r.check.regions == 4);
+    for (const char* kind : {"face_in_more_than_two_hexes", "nonmanifold_boundary_edge",
+                             "nonmanifold_boundary_vertex", "open_boundary_edge"})
+      CHECK_FALSE(r.check.find(kind));
+  }
 }

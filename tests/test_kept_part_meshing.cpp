@@ -175,3 +175,20 @@ TEST_CASE("kept part: a part without sharp edges is not meshed with crease captu
   CHECK_FALSE(check_mesh(kept.fitted.mesh).valid());
   CHECK(kept.warnings.empty());
 }
+
+TEST_CASE("kept part: a part whose labels stay non-manifold is not meshed again") {
+  // Its boundary is not manifold where the labels are not, whatever the smoothing does, and
+  // meshing again labels the cells the same way. The turned cube of the test above, which
+  // both ways would mesh again.
+  Meshing m({test::turned_cube(0.3)}, block_options(-0.55, 1.1, 17, Keep::kInside));
+  KeptPart kept = m.mesh();
+  invert_first_hex(kept);
+  kept.stats.nonmanifold_vertices = 1;
+  REQUIRE_FALSE(kept.can_be_valid());
+  REQUIRE(mesh_again_if_poor(m.in, false, m.classify_again, m.so_far, kept, m.meshings));
+  REQUIRE(
+      mesh_with_creases_if_invalid(m.in, m.cutters, m.classify_again, m.so_far, kept, m.meshings));
+  CHECK(m.meshings == 1);
+  CHECK_FALSE(check_mesh(kept.fitted.mesh).valid());
+  CHECK(kept.warnings.empty());
+}
