@@ -24,9 +24,14 @@ MODELS = os.path.join(os.path.dirname(ROOT), 'shared', 'models')
 CLOSED = ['cylinder', 'two_cylinders', 'torus', 'sphere']
 
 
-def cut(hexcut, model, keep, cells, box, out):
-    args = [hexcut, 'cut', os.path.join(MODELS, model + '.glb'), '--cells', str(cells),
-            '--keep', keep, '-o', out, '--json']
+def hexcut_binary():
+    return os.path.join(ROOT, os.environ.get('HEXCUT_BUILD_DIR', 'build'), 'examples', 'cli',
+                        'hexcut')
+
+
+def cut(hexcut, files, keep, cells, box, out):
+    """(valid, min scaled Jacobian) of one cut of the cutter files."""
+    args = [hexcut, 'cut', *files, '--cells', str(cells), '--keep', keep, '-o', out, '--json']
     if box == 'paper':
         args += ['--box', '-0.5,-0.5,-0.5,0.5,0.5,0.5']
     run = subprocess.run(args, capture_output=True, text=True)
@@ -45,8 +50,7 @@ def main():
     parser.add_argument('--keeps', default='outside,inside,all')
     a = parser.parse_args()
     lo, hi = (int(x) for x in a.cells.split('-'))
-    hexcut = os.path.join(ROOT, os.environ.get('HEXCUT_BUILD_DIR', 'build'), 'examples', 'cli',
-                          'hexcut')
+    hexcut = hexcut_binary()
     print('| model | keep | cuts | invalid | min SJ worst (cells) | median | best |')
     print('|---|---|---|---|---|---|---|')
     with tempfile.TemporaryDirectory() as tmp:
@@ -61,7 +65,8 @@ def main():
                     continue
                 invalid, minima = [], []
                 for cells in range(lo, hi + 1):
-                    valid, sj = cut(hexcut, model, keep, cells, a.box, out)
+                    valid, sj = cut(hexcut, [os.path.join(MODELS, model + '.glb')], keep, cells,
+                                    a.box, out)
                     minima.append((sj, cells))
                     if not valid:
                         invalid.append(cells)
