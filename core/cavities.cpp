@@ -6,7 +6,6 @@
 #include "core/surface_query.h"
 
 namespace hexcut {
-namespace {}  // namespace
 
 double signed_volume(const std::vector<Vec3>& vertices,
                      const std::vector<std::array<int32_t, 3>>& triangles) {
