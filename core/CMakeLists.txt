@@ -37,6 +37,7 @@ add_library(hexcut_core
   cut_report.cpp
   cell_labels.cpp
   fit_mesh.cpp
+  buffer_layers.cpp
   union_boundary.cpp
   grid_field.cpp
   mesh_smooth.cpp

@@ -213,6 +213,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
     return Status::error(
         "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
   if (!mesh_again_if_poor(inputs, may_try_other_way, classify, result, kept, meshings) ||
+      !mesh_with_one_sheet_if_poor(inputs, may_try_other_way, classify, result, kept, meshings) ||
       !mesh_with_creases_if_invalid(inputs, cutters, classify, result, kept, meshings))
     return Status::error("cancelled");
   result.stats = kept.stats;

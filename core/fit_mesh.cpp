@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 
+#include "core/buffer_layers.h"
 #include "core/quality_metrics.h"
+#include "core/union_find.h"
 
 namespace hexcut {
 namespace {
@@ -18,6 +20,10 @@ struct InterfaceFace {
 
 // Two cutters meeting at less than about 35 degrees between their normals form no crease.
 constexpr double kSharpCosine = 0.81915204428899178968;  // cos(35 degrees)
+// Cutters of different sides that cross at 45 degrees or more everywhere they meet are
+// pillowed a sheet each: the corner hexes along their curve then span wedges of 45 to 135
+// degrees.
+constexpr double kClearCrossingCosine = 0.70710678118654752440;  // cos(45 degrees)
 
 // A fitted cell is acceptable unless it is degenerate or two of its corners have come closer
 // than this many cell sizes. Inverted cells are left to the smoother, which untangles them
@@ -111,6 +117,10 @@ class Fitter {
     for (int32_t n = 0; n < out.mesh.num_nodes(); ++n)
       out.constraints[n].planes = box_planes_of(out.mesh.node(n), grid_.box);
     find_interfaces(out.constraints);
+    sheet_of_patch_.assign(projection_.num_patches(), 0);
+    if (options_.sheet_per_crossing_cutter) assign_sheets(out.constraints);
+    out.crossing_sheets = std::any_of(sheet_of_patch_.begin(), sheet_of_patch_.end(),
+                                      [](int32_t sheet) { return sheet != 0; });
     release_folded_quads(out.constraints);
     snap_nodes(out);
     std::sort(beyond_crease_.begin(), beyond_crease_.end());
@@ -198,24 +208,76 @@ class Fitter {
           }
   }
 
+  // The sheet of each patch (see core/buffer_layers.h): cutters that meet other than in a clear
+  // crossing of two sides (a union's cutters, whose inside is re-entrant at their curve and
+  // which may touch tangentially; cutters meeting at a shallow angle, where a corner hex would
+  // be flat) share a sheet. Those with no clear crossing keep sheet 0, as a single cutter does.
+  void assign_sheets(const std::vector<NodeConstraint>& constraints) {
+    const int32_t num_cutters = static_cast<int32_t>(fields_.size());
+    std::vector<int32_t> side(num_cutters, -1), parent(num_cutters);
+    for (size_t f = 0; f < sides_.size(); ++f)
+      for (int32_t c : sides_[f].cutters) side[c] = static_cast<int32_t>(f);
+    for (int32_t c = 0; c < num_cutters; ++c) parent[c] = c;
+    std::vector<std::array<int32_t, 2>> crossings;
+    for (int32_t n = 0; n < static_cast<int32_t>(constraints.size()); ++n) {
+      const NodeConstraint& c = constraints[n];
+      for (int i = 0; i < c.num_surfaces; ++i)
+        for (int j = i + 1; j < c.num_surfaces; ++j) {
+          const int32_t a = projection_.cutter_of(c.surfaces[i]);
+          const int32_t b = projection_.cutter_of(c.surfaces[j]);
+          if (a == b) continue;
+          if (side[a] != side[b] && crosses_clearly(node_position(n), c.surfaces[i], c.surfaces[j]))
+            crossings.push_back({a, b});
+          else
+            parent[find_root(parent, a)] = find_root(parent, b);
+        }
+    }
+    std::vector<bool> crosses(num_cutters, false);
+    for (const auto& [a, b] : crossings) {
+      const int32_t ra = find_root(parent, a), rb = find_root(parent, b);
+      if (ra != rb) crosses[ra] = crosses[rb] = true;
+    }
+    for (int32_t p = 0; p < projection_.num_patches(); ++p) {
+      const int32_t root = find_root(parent, projection_.cutter_of(p));
+      sheet_of_patch_[p] = crosses[root] ? 1 + root : 0;
+    }
+  }
+
+  // Whether patches p and q cross at 45 degrees or more at the point of their curve nearest x.
+  bool crosses_clearly(const Vec3& x, int32_t p, int32_t q) const {
+    NodeConstraint curve;
+    curve.add_surface(p);
+    curve.add_surface(q);
+    const Vec3 at = project_to_constraint(x, curve, surfaces_, grid_.box);
+    return std::abs(surfaces_[p].closest(at).normal.dot(surfaces_[q].closest(at).normal)) <=
+           kClearCrossingCosine;
+  }
+
   // Where a feature curve turns a corner of the grid's staircase, three nodes of one quad
   // (or all four) are nodes of that curve: projected onto it the quad would fold flat. The
   // corner node is released from the curve onto the quad's own surface; of four, two
   // opposite ones are, leaving the curve along the quad's diagonal. On a crease, the corner
   // node goes onto the other patch instead: the quad's own patch ends at the crease, where the
   // node would stop, and the quad then folds along its diagonal, as the crease does. (Nodes on
-  // two different curves, as across a strip one cell wide, fold nothing.)
+  // two different curves, as across a strip one cell wide, fold nothing; nor does a curve of
+  // cutters in different sheets, which pillow it.)
   void release_folded_quads(std::vector<NodeConstraint>& constraints) const {
     for (const InterfaceFace& face : faces_) {
       int32_t quad[4];
       for (int v = 0; v < 4; ++v) quad[v] = cell_node(face.cell[0], kHexFaces[face.local[0]][v]);
-      // Whether the quad's corners v and w lie on one curve (hold two surfaces in common). A
-      // corner with its neighbours on two different curves (as at a box's corner) folds nothing.
+      // Whether the quad's corners v and w lie on one curve (hold two surfaces of one sheet in
+      // common). A corner with its neighbours on two different curves (as at a box's corner)
+      // folds nothing.
       auto on_one_curve = [&](int v, int w) {
         const NodeConstraint &a = constraints[quad[v & 3]], &b = constraints[quad[w & 3]];
-        int shared = 0;
-        for (int i = 0; i < a.num_surfaces; ++i) shared += b.has_surface(a.surfaces[i]);
-        return shared >= 2;
+        int32_t shared[3];
+        int count = 0;
+        for (int i = 0; i < a.num_surfaces; ++i)
+          if (b.has_surface(a.surfaces[i])) shared[count++] = sheet_of_patch_[a.surfaces[i]];
+        for (int i = 0; i < count; ++i)
+          for (int j = i + 1; j < count; ++j)
+            if (shared[i] == shared[j]) return true;
+        return false;
       };
       bool released[4] = {false, false, false, false};
       for (int v = 0; v < 4; ++v) {
@@ -375,78 +437,30 @@ class Fitter {
     }
   }
 
-  // For each kept region: a copy of every node on the region's interface faces, used by the
-  // region's hexes; the original nodes stay on the surface, and each interface face gets a new
-  // hex between its original nodes and their copies.
-  void insert_buffer_layers(FittedMesh& out) {
-    HexMesh& mesh = out.mesh;
-    const Vec3 spacing = grid_.spacing();
-    const double thickness = options_.buffer_thickness * spacing.minCoeff();
-    const int32_t num_region_hexes = mesh.num_hexes();  // the kept cells
+  // Each kept region's faces on the cutters, in the order of the interface faces.
+  void insert_buffer_layers(FittedMesh& out) const {
     std::array<bool, 256> kept_code{};
-    for (int32_t region : mesh.hex_region) kept_code[region] = true;
-    // Room for the buffer hexes, one per side of an interface face in a kept cell, and for
-    // at most four copies of nodes each: the arrays grow once, not by doubling.
-    size_t buffer_hexes = 0;
-    for (const InterfaceFace& face : faces_)
-      buffer_hexes += kept_code[code_[face.cell[0]]] + kept_code[code_[face.cell[1]]];
-    const size_t max_nodes = mesh.num_nodes() + 4 * buffer_hexes;
-    mesh.positions.reserve(3 * max_nodes);
-    out.constraints.reserve(max_nodes);
-    mesh.hex_verts.reserve(mesh.hex_verts.size() + 8 * buffer_hexes);
-    mesh.hex_region.reserve(mesh.hex_region.size() + buffer_hexes);
-    std::vector<int32_t> copy_of(mesh.num_nodes(), -1);
-    std::vector<int32_t> touched;
-    std::vector<Vec3> inward;  // per copy: area-weighted normal into the region
+    for (int32_t region : out.mesh.hex_region) kept_code[region] = true;
+    std::vector<RegionBoundary> regions;
     for (int region = 0; region < 256; ++region) {
       if (!kept_code[region]) continue;
-      const int32_t first_copy = mesh.num_nodes();
-      inward.clear();
-      for (const InterfaceFace& face : faces_)
+      RegionBoundary boundary{region, {}};
+      for (size_t f = 0; f < faces_.size(); ++f)
         for (int s = 0; s < 2; ++s) {
+          const InterfaceFace& face = faces_[f];
           if (code_[face.cell[s]] != region) continue;
-          int32_t quad[4];
+          BoundaryQuad quad;
           for (int v = 0; v < 4; ++v)
-            quad[v] = cell_node(face.cell[s], kHexFaces[face.local[s]][v]);
-          // The quad is counter-clockwise seen from outside the region: its normal points out.
-          const Vec3 area = (mesh.node(quad[2]) - mesh.node(quad[0]))
-                                .cross(mesh.node(quad[3]) - mesh.node(quad[1]));
-          int32_t copies[4];
-          for (int v = 0; v < 4; ++v) {
-            if (copy_of[quad[v]] < 0) {
-              copy_of[quad[v]] = mesh.add_node(mesh.node(quad[v]));
-              NodeConstraint planes_only;
-              planes_only.planes = out.constraints[quad[v]].planes;
-              out.constraints.push_back(planes_only);
-              inward.push_back(Vec3::Zero());
-              touched.push_back(quad[v]);
-            }
-            copies[v] = copy_of[quad[v]];
-            inward[copies[v] - first_copy] -= area;
-          }
-          mesh.hex_verts.insert(mesh.hex_verts.end(), {copies[0], copies[1], copies[2], copies[3],
-                                                       quad[0], quad[1], quad[2], quad[3]});
-          mesh.hex_region.push_back(region);
-          ++out.buffer_hexes;
+            quad.nodes[v] = cell_node(face.cell[s], kHexFaces[face.local[s]][v]);
+          quad.patch = face_surface_[f];
+          boundary.quads.push_back(quad);
         }
-      // The region's own hexes now use the copies.
-      for (int32_t h = 0; h < num_region_hexes; ++h) {
-        if (mesh.hex_region[h] != region) continue;
-        for (int k = 0; k < 8; ++k) {
-          int32_t& node = mesh.hex_verts[8 * static_cast<size_t>(h) + k];
-          if (node < static_cast<int32_t>(copy_of.size()) && copy_of[node] >= 0)
-            node = copy_of[node];
-        }
-      }
-      for (size_t i = 0; i < inward.size(); ++i) {
-        const int32_t copy = first_copy + static_cast<int32_t>(i);
-        const Vec3 step = thickness * inward[i].normalized();
-        mesh.set_node(
-            copy, step_within_box(mesh.node(copy), step, out.constraints[copy].planes, grid_.box));
-      }
-      for (int32_t node : touched) copy_of[node] = -1;
-      touched.clear();
+      regions.push_back(std::move(boundary));
     }
+    BufferOptions buffer{options_.buffer_thickness * grid_.spacing().minCoeff(), grid_.box,
+                         sheet_of_patch_};
+    out.buffer_hexes += hexcut::insert_buffer_layers(out.mesh, out.constraints, std::move(regions),
+                                                     surfaces_, buffer);
   }
 
   const GridSpec& grid_;
@@ -459,8 +473,9 @@ class Fitter {
   std::array<int32_t, 8> corner_offset_;
   const UnionBoundary& union_;
   std::vector<InterfaceFace> faces_;
-  std::vector<int32_t> face_surface_;   // per interface face: the (first) patch it lies on
-  std::vector<int32_t> beyond_crease_;  // sorted: nodes on one patch projected onto its crease
+  std::vector<int32_t> face_surface_;    // per interface face: the (first) patch it lies on
+  std::vector<int32_t> sheet_of_patch_;  // see assign_sheets
+  std::vector<int32_t> beyond_crease_;   // sorted: nodes on one patch projected onto its crease
 };
 
 }  // namespace

@@ -24,6 +24,8 @@ struct FitOptions {
   bool buffer = true;
   // Thickness of the buffer layer in cell sizes (below half a cell so layers never cross).
   double buffer_thickness = 0.3;
+  // A buffer sheet per cutter where cutters cross clearly (core/buffer_layers.h).
+  bool sheet_per_crossing_cutter = true;
 };
 
 struct FittedMesh {
@@ -32,6 +34,7 @@ struct FittedMesh {
   int64_t moved_nodes = 0;
   int64_t buffer_hexes = 0;
   int64_t removed_hexes = 0;
+  bool crossing_sheets = false;  // some cutters got a buffer sheet of their own
 };
 
 // `unions` puts nodes of one closed cutter inside another of their union onto its boundary.

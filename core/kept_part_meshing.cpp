@@ -114,6 +114,7 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   FitOptions fit_options;
   fit_options.keep = mesh_keep;
   fit_options.buffer = in.options.buffer;
+  fit_options.sheet_per_crossing_cutter = in.options.sheet_per_crossing_cutter;
   part.fitted =
       fit_mesh(in.grid, labels, fields, in.sides, in.unions, in.projection, fit_options, [&] {
         in.clock.end("move");
@@ -173,10 +174,26 @@ KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
   return kept;
 }
 
+namespace {
+
+// The part meshed again with `options`, its cutters classified anew (their fields are gone
+// once fitted); its grade in `g` (-1 without hexes).
+KeptPart mesh_again_with(const MeshingInputs& in, const CutOptions& options, bool may_try_other_way,
+                         const std::function<std::vector<GridField>()>& classify,
+                         const CutResult& so_far, int64_t& meshings, double& g) {
+  const MeshingInputs inputs = inputs_with(in, options, in.unions, in.projection);
+  std::vector<GridField> fields = classify();
+  in.clock.end("classify");
+  KeptPart part = mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
+  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+  return part;
+}
+
+}  // namespace
+
 bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
-  constexpr double kMeshAgainBelow = 0.2;
   if ((!kept.had_bad_hexes && !kept.nearly_flat) || !kept.can_be_valid()) return true;
   double best = grade(kept.fitted.mesh);
   const int32_t sweeps_given = in.options.smooth_iterations;
@@ -188,12 +205,9 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     if (best >= kMeshAgainBelow) continue;
     CutOptions options = in.options;
     options.smooth_iterations = sweeps;
-    const MeshingInputs inputs = inputs_with(in, options, in.unions, in.projection);
-    std::vector<GridField> fields = classify();
-    in.clock.end("classify");
-    KeptPart part = mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
+    double g;
+    KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
     if (in.cancelled) return false;
-    const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
     note += std::string(again ? ", " : "; meshed again ") + "with " + std::to_string(sweeps) +
             ": " + worst_text(g);
     again = true;
@@ -204,6 +218,29 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     }
   }
   if (again) kept.warnings.push_back(note);
+  return true;
+}
+
+bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way,
+                                 const std::function<std::vector<GridField>()>& classify,
+                                 const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
+  if (!kept.fitted.crossing_sheets || !kept.can_be_valid()) return true;
+  const double best = grade(kept.fitted.mesh);
+  if (best >= kMeshAgainBelow) return true;
+  CutOptions options = in.options;
+  options.sheet_per_crossing_cutter = false;
+  double g;
+  KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
+  if (in.cancelled) return false;
+  const std::string note = "with a buffer sheet per crossing cutter the mesh was poor (" +
+                           worst_text(best) +
+                           "); meshed again with one sheet per region: " + worst_text(g);
+  if (g > best) {
+    part.warnings.push_back(note + ", kept");
+    kept = std::move(part);
+  } else {
+    kept.warnings.push_back(note);
+  }
   return true;
 }
 

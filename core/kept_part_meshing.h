@@ -21,6 +21,8 @@ namespace hexcut {
 
 // A hex whose scaled Jacobian or shape is below this is nearly flat (see mesh_again_if_poor).
 inline constexpr double kNearlyFlat = 0.1;
+// A part whose worst scaled Jacobian stays below this is meshed again another way.
+inline constexpr double kMeshAgainBelow = 0.2;
 
 // The kept part as one meshing left it.
 struct KeptPart {
@@ -66,6 +68,16 @@ KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
 bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
                         const std::function<std::vector<GridField>()>& classify,
                         const CutResult& so_far, KeptPart& kept, int64_t& meshings);
+
+// A buffer sheet per crossing cutter (core/buffer_layers.h) lifts the minima where cutters
+// cross, but where they cross near a third (the wavy sheet through the two cylinders at 16
+// cells, by their curve: 0.006 with every sweep count, 0.33 with one sheet per region) a
+// `kept` part meshed so can stay below kMeshAgainBelow: it is then meshed again with one sheet
+// per region, and the better by the worst hex is kept, with a warning that gives both. False
+// when cancelled.
+bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way,
+                                 const std::function<std::vector<GridField>()>& classify,
+                                 const CutResult& so_far, KeptPart& kept, int64_t& meshings);
 
 // Crease capture's angle where a part is meshed again with it (see mesh_with_creases_if_invalid).
 inline constexpr double kFallbackCreaseDegrees = 35;

@@ -34,6 +34,7 @@ add_executable(hexcut_tests
   test_cavities.cpp
   test_touching_solids.cpp
   test_crossing_cutters.cpp
+  test_buffer_layers.cpp
   test_threads.cpp
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main

@@ -1,13 +1,44 @@
 // Cutters that cross each other: four regions meet along the curve where they cross.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/cut.h"
 #include "core/cutter_io.h"
 #include "core/mesh_volume.h"
+#include "segment_distance.h"
 #include "surface_builders.h"
 
 using namespace hexcut;
 using Approx = Catch::Detail::Approx;
+
+namespace {
+
+// The plane {p : normal . p = offset}.
+struct Plane {
+  Vec3 normal;
+  double offset;
+  double distance(const Vec3& p) const { return std::abs(normal.dot(p) - offset) / normal.norm(); }
+};
+
+// The mesh edges with both ends on both planes (within a millionth of a cell).
+std::vector<std::pair<Vec3, Vec3>> edges_on_both(const CutResult& r, const Plane& a,
+                                                 const Plane& b) {
+  auto on_both = [&](const Vec3& p) {
+    return a.distance(p) < 1e-6 * r.stats.cell_size && b.distance(p) < 1e-6 * r.stats.cell_size;
+  };
+  std::vector<std::pair<Vec3, Vec3>> edges;
+  for (int32_t h = 0; h < r.mesh.num_hexes(); ++h)
+    for (const auto& e : kHexEdges) {
+      const Vec3 p = r.mesh.node(r.mesh.hex(h)[e[0]]), q = r.mesh.node(r.mesh.hex(h)[e[1]]);
+      if (on_both(p) && on_both(q)) edges.emplace_back(p, q);
+    }
+  return edges;
+}
+
+}  // namespace
 
 TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   // Sheet a: z = 0.05 + 0.2 x + 0.1 y (normal up, behind it below); sheet b: x = -0.03 +
@@ -31,16 +62,41 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   const CutResult& r = result.value();
   // Where the two staircases of cell faces touched, a face lay on both planes and folded flat
   // onto their crossing line: INVALID after three meshings (0.30 at 12 to 20 cells) until the
-  // labels kept regions that differ on both sides from sharing a face.
+  // labels kept regions that differ on both sides from sharing a face. With one buffer sheet
+  // per region, the line ran across the diagonals of buffer quads where it crosses the grid
+  // (0.376); with a sheet per plane each region turns its corner in one hex (0.666).
   CHECK(r.check.valid());
   CHECK(r.stats.meshings == 1);
-  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.35);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.65);
+  // Mesh edges run along the whole crossing line: y = t, x = (-0.0175 - 0.125 t) / 0.95,
+  // z = 0.05 + 0.2 x + 0.1 t, inside the block for every t in [-0.5, 0.5].
+  const Plane plane_a{Vec3(-0.2, -0.1, 1), 0.05}, plane_b{Vec3(1, 0.15, -0.25), -0.03};
+  const auto line = edges_on_both(r, plane_a, plane_b);
+  REQUIRE_FALSE(line.empty());
+  double farthest = 0;
+  for (double t = -0.5; t <= 0.5; t += 0.002) {
+    const double x = (-0.0175 - 0.125 * t) / 0.95;
+    const Vec3 p(x, t, 0.05 + 0.2 * x + 0.1 * t);
+    REQUIRE(plane_a.distance(p) < 1e-12);
+    REQUIRE(plane_b.distance(p) < 1e-12);
+    double d = INFINITY;
+    for (const auto& [a, b] : line) d = std::min(d, test::segment_distance(p, a, b));
+    farthest = std::max(farthest, d);
+  }
+  CHECK(farthest <= 0.1 * r.stats.cell_size);
   const auto volumes = region_volumes(r.mesh);
   REQUIRE(volumes.size() == 4);
   CHECK(volumes.at(0) == Approx(neither).epsilon(5e-3));
   CHECK(volumes.at(1) == Approx(behind_a_only).epsilon(5e-3));
   CHECK(volumes.at(2) == Approx(behind_b_only).epsilon(5e-3));
   CHECK(volumes.at(3) == Approx(behind_both).epsilon(5e-3));
+  // One sheet per region, the way a part left poor is meshed again: valid, but two buffer
+  // hexes share each wedge, folded along the line where it crosses the grid.
+  options.sheet_per_crossing_cutter = false;
+  Result<CutResult> one_sheet = cut({a, b}, options);
+  REQUIRE(one_sheet.ok());
+  CHECK(one_sheet->check.valid());
+  CHECK(one_sheet->quality[Metric::kScaledJacobian].min < 0.45);
 }
 
 TEST_CASE("crossing cutters: a sheet through a solid at a shallow angle is labelled manifold") {
@@ -69,4 +125,91 @@ TEST_CASE("crossing cutters: a sheet through a solid at a shallow angle is label
                              "nonmanifold_boundary_vertex", "open_boundary_edge"})
       CHECK_FALSE(r.check.find(kind));
   }
+}
+
+TEST_CASE("crossing cutters: mesh edges follow the curve where the wavy sheet crosses the sphere") {
+  // The sheet z = 0.1 sin(2 pi x) cos(2 pi y) through the sphere of radius 0.35 at the origin:
+  // odd in x, it halves the block and the sphere. With one buffer sheet per region the curve
+  // ran across buffer quads' diagonals and left gaps in the chain of edges on both surfaces
+  // (3.9 cells from the curve at 20 cells, 6.3 at 40; min scaled Jacobian 0.15 / 0.14); with a
+  // sheet per cutter 0.025 / 0.024 cells and 0.68 / 0.67.
+  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
+  auto sphere = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/sphere.glb");
+  REQUIRE(sheet.ok());
+  REQUIRE(sphere.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 20;
+  options.keep = Keep::kAll;
+  Result<CutResult> result = cut({sheet->surfaces[0], sphere->surfaces[0]}, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.stats.meshings == 1);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.6);
+  // Codes: bit 0 inside the sphere (mesh volume 0.1792063), bit 1 below the sheet.
+  const auto volumes = region_volumes(r.mesh);
+  REQUIRE(volumes.size() == 4);
+  for (int32_t code : {0, 2}) CHECK(volumes.at(code) == Approx((1 - 0.1792063) / 2).epsilon(5e-3));
+  for (int32_t code : {1, 3}) CHECK(volumes.at(code) == Approx(0.1792063 / 2).epsilon(1.5e-2));
+  // The chain: mesh edges with both ends on both (faceted) surfaces, within 0.02 cells.
+  auto wave = [](double x, double y) {
+    return 0.1 * std::sin(2 * M_PI * x) * std::cos(2 * M_PI * y);
+  };
+  const double h = r.stats.cell_size;
+  auto on_both = [&](const Vec3& p) {
+    return std::abs(p.norm() - 0.35) < 0.02 * h && std::abs(p.z() - wave(p.x(), p.y())) < 0.02 * h;
+  };
+  std::vector<std::pair<Vec3, Vec3>> chain;
+  for (int32_t hex = 0; hex < r.mesh.num_hexes(); ++hex)
+    for (const auto& e : kHexEdges) {
+      const Vec3 p = r.mesh.node(r.mesh.hex(hex)[e[0]]), q = r.mesh.node(r.mesh.hex(hex)[e[1]]);
+      if (on_both(p) && on_both(q)) chain.emplace_back(p, q);
+    }
+  REQUIRE_FALSE(chain.empty());
+  // The curve, a point per half degree of azimuth: on the sphere's meridian, where it meets
+  // the sheet (bisection of the height above the sheet, positive at the top).
+  double farthest = 0;
+  for (int step = 0; step < 720; ++step) {
+    const double phi = step * M_PI / 360;
+    auto point = [&](double theta) -> Vec3 {
+      return 0.35 * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                         std::cos(theta));
+    };
+    double above = 0.05, below = M_PI - 0.05;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = (above + below) / 2;
+      const Vec3 p = point(mid);
+      (p.z() > wave(p.x(), p.y()) ? above : below) = mid;
+    }
+    const Vec3 p = point(above);
+    double d = INFINITY;
+    for (const auto& [a, b] : chain) d = std::min(d, test::segment_distance(p, a, b));
+    farthest = std::max(farthest, d);
+  }
+  CHECK(farthest <= 0.1 * h);
+}
+
+TEST_CASE("crossing cutters: a part left poor with a sheet per cutter is meshed with one") {
+  // The wavy sheet through the two cylinders at 16 cells, both sides kept: with a sheet per
+  // cutter the hexes where the sheet crosses the cylinders' curve stay nearly flat with every
+  // sweep count (0.006); with one sheet per region, 0.33.
+  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
+  auto cylinders = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/two_cylinders.glb");
+  REQUIRE(sheet.ok());
+  REQUIRE(cylinders.ok());
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = 16;
+  options.keep = Keep::kAll;
+  Result<CutResult> result =
+      cut({sheet->surfaces[0], cylinders->surfaces[0], cylinders->surfaces[1]}, options);
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
+  CHECK(r.stats.meshings == 4);  // 20, 30 and 10 sweeps with a sheet per cutter, then one sheet
+  REQUIRE(r.warnings.size() == 1);
+  CHECK(r.warnings[0].find("meshed again with one sheet per region") != std::string::npos);
+  CHECK(r.warnings[0].find(", kept") != std::string::npos);
 }

@@ -16,6 +16,7 @@
 #include "core/quality_metrics.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
+#include "segment_distance.h"
 
 using namespace hexcut;
 using Approx = Catch::Detail::Approx;
@@ -57,12 +58,6 @@ double surface_distance_in_cells(const CutResult& r, const std::vector<TriSurfac
   return worst;
 }
 
-double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (a + t * d - p).norm();
-}
-
 // The mesh's chain along the curve where the box plane z = `z` meets the cutter: the
 // boundary edges between a quad on that plane and a quad on the cutter (its four nodes within
 // 0.02 cells of it). Returns the largest distance, in cells, from a point of `curve` to the
@@ -91,7 +86,7 @@ double chain_distance_in_cells(const CutResult& r, const TriSurface& cutter, dou
   double worst = chain.empty() ? INFINITY : 0;
   for (const Vec3& p : curve) {
     double d = INFINITY;
-    for (const auto& [a, b] : chain) d = std::min(d, segment_distance(p, a, b));
+    for (const auto& [a, b] : chain) d = std::min(d, test::segment_distance(p, a, b));
     worst = std::max(worst, d);
   }
   for (const auto& [a, b] : chain) {

@@ -1,0 +1,117 @@
+// The buffer layers on one cell with faces on two planes: the sheets of core/buffer_layers.h.
+#include <algorithm>
+#include <catch2/catch.hpp>
+
+#include "core/buffer_layers.h"
+#include "core/mesh_check.h"
+#include "core/mesh_volume.h"
+#include "core/quality_metrics.h"
+#include "surface_builders.h"
+
+using namespace hexcut;
+using Approx = Catch::Detail::Approx;
+
+namespace {
+
+// The unit cube [0, 1]^3 as one hex, its bottom face on the plane z = 0 (patch 0) and its
+// face x = 1 on the plane x = 1 (patch 1); the two nodes of the edge where they meet are on
+// both. The box leaves every node off its faces.
+struct CubeCut {
+  HexMesh mesh;
+  std::vector<NodeConstraint> constraints;
+  std::vector<TriSurface> planes;
+  std::vector<SurfaceQuery> surfaces;
+  std::vector<RegionBoundary> regions;
+
+  CubeCut() {
+    const Vec3 corners[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                             {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    for (const Vec3& p : corners) mesh.add_node(p);
+    mesh.hex_verts = {0, 1, 2, 3, 4, 5, 6, 7};
+    mesh.hex_region = {0};
+    constraints.resize(8);
+    planes.push_back(test::z_sheet(0, 4, 2));
+    planes.push_back(test::z_sheet(0, 4, 2));
+    for (Vec3& p : planes[1].vertices) p = Vec3(1, p.y(), p.x());  // x = 1
+    for (const TriSurface& plane : planes) surfaces.emplace_back(plane);
+    RegionBoundary region{0, {}};
+    for (const auto& [face, patch] : {std::pair{0, 0}, std::pair{3, 1}}) {
+      BoundaryQuad quad;
+      for (int v = 0; v < 4; ++v) {
+        quad.nodes[v] = kHexFaces[face][v];
+        constraints[quad.nodes[v]].add_surface(patch);
+      }
+      quad.patch = patch;
+      region.quads.push_back(quad);
+    }
+    regions.push_back(region);
+  }
+
+  int64_t insert(std::vector<int32_t> sheet_of_patch) {
+    const BufferOptions options{0.3, Box{Vec3::Constant(-1), Vec3::Constant(2)},
+                                std::move(sheet_of_patch)};
+    return insert_buffer_layers(mesh, constraints, regions, surfaces, options);
+  }
+
+  int hexes_with(int32_t node) const {
+    const auto& v = mesh.hex_verts;
+    return static_cast<int>(std::count(v.begin(), v.end(), node));
+  }
+
+  double min_scaled_jacobian() const {
+    double worst = INFINITY;
+    for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+      worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+    return worst;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("buffer layers: a sheet per plane turns the edge where they meet in one hex") {
+  CubeCut cube;
+  // The bottom's sheet: a hex under it and its copies 0.3 up; its side face on the edge
+  // (x = 1, z = 0) lies on x = 1, so x = 1's sheet pillows that face with the cube's own.
+  CHECK(cube.insert({0, 1}) == 3);
+  REQUIRE(cube.mesh.num_hexes() == 4);
+  CHECK(cube.mesh.num_nodes() == 8 + 4 + 6);
+  CHECK(check_mesh(cube.mesh).valid());
+  // Four boxes: [0, 0.7] x [0, 1] x [0.3, 1] (the cell), its buffer below, the buffer beside
+  // it and the corner hex [0.7, 1] x [0, 1] x [0, 0.3].
+  CHECK(cube.min_scaled_jacobian() == Approx(1));
+  CHECK(mesh_volume(cube.mesh) == Approx(1));
+  // The edge's nodes stay on both planes, in the corner hex alone.
+  for (int32_t node : {1, 2}) {
+    CHECK(cube.hexes_with(node) == 1);
+    CHECK(cube.constraints[node].num_surfaces == 2);
+  }
+  // The copies along the edge: on the other plane, as each sheet ends on it.
+  int on_bottom = 0, on_side = 0;
+  for (int32_t n = 8; n < cube.mesh.num_nodes(); ++n) {
+    const NodeConstraint& c = cube.constraints[n];
+    REQUIRE(c.num_surfaces <= 1);
+    if (c.num_surfaces == 0) continue;
+    const Vec3 p = cube.mesh.node(n);
+    if (c.surfaces[0] == 0) {
+      ++on_bottom;
+      CHECK(p.z() == Approx(0).margin(1e-12));
+    } else {
+      ++on_side;
+      CHECK(p.x() == Approx(1));
+    }
+  }
+  CHECK(on_bottom == 2);
+  CHECK(on_side == 2);
+}
+
+TEST_CASE("buffer layers: one sheet for both planes splits the edge's right angle") {
+  CubeCut cube;
+  CHECK(cube.insert({0, 0}) == 2);
+  CHECK(cube.mesh.num_nodes() == 8 + 6);
+  CHECK(check_mesh(cube.mesh).valid());
+  // The edge's copies move 0.3 along the diagonal: the buffer hexes there take 45 degrees each.
+  CHECK(cube.min_scaled_jacobian() < 0.8);
+  CHECK(mesh_volume(cube.mesh) == Approx(1));
+  for (int32_t n = 8; n < cube.mesh.num_nodes(); ++n) CHECK_FALSE(cube.constraints[n].on_surface());
+  for (int32_t node : {1, 2}) CHECK(cube.hexes_with(node) == 2);
+}
