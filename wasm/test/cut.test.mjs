@@ -104,6 +104,12 @@ for (const [file, keep] of [
 parityTests(['sphere.stl'], { margin: 1, cells: 12, buffer: false, smooth: 0 });
 parityTests(['wavy_sheet.glb'], { box: BLOCK, cells: 16, keep: 'all', smooth: 0 });
 parityTests(['torus.glb', 'cylinder.stl'], { box: BLOCK, cells: 14, smooth: 5 });
+// Crossing cutters, a buffer sheet per cutter (tests/test_crossing_cutters.cpp): the sheet
+// through the sphere, four regions.
+parityTests(['wavy_sheet.glb', 'sphere.glb'], { box: BLOCK, cells: 20, keep: 'all' }, (r) => {
+  assert.equal(r.check.valid, true);
+  assert.ok(r.stats.metrics.scaled_jacobian.min >= 0.6, `min ${r.stats.metrics.scaled_jacobian.min}`);
+});
 
 // A hollow sphere: a part and its cavity (examples/models/hollow_sphere.glb).
 parityTests([join(repo, 'examples/models/hollow_sphere.glb')], { cells: 16, keep: 'inside' }, (r) => {

@@ -230,6 +230,27 @@ test('the hollow sphere example lists its cavity, keeps the shell inside, as nat
   assert.ok(Math.abs(volume / (0.875 * 0.1792063) - 1) < 0.03, `volume ${volume}`);
 });
 
+test('a sheet and a solid uploaded together cut into four regions, as natively', async () => {
+  // After the hollow sphere example: the upload replaces it. The crossing curve gets a buffer
+  // sheet per cutter (tests/test_crossing_cutters.cpp).
+  const files = [join(MODELS_DIR, 'wavy_sheet.glb'), join(MODELS_DIR, 'sphere.glb')];
+  await page.getByTestId('cutter-input').setInputFiles(files);
+  await page.locator('#cutter-list li', { hasText: 'sphere.glb' }).waitFor();
+  await page.locator('input[name="box-mode"][value="custom"] + span').click();
+  await page.locator('#box').fill('-0.5 -0.5 -0.5 0.5 0.5 0.5');
+  await page.locator('input[name="keep"][value="all"] + span').click();
+  await page.locator('#cells').fill('20');
+  await runAndWait();
+  const inputs = await page.evaluate(() => window.hexcutApp.state.inputs);
+  assert.deepEqual(inputs.cutters, ['wavy_sheet.glb', 'sphere.glb']);
+  assert.deepEqual(inputs.box, [-0.5, -0.5, -0.5, 0.5, 0.5, 0.5]);
+  const native = nativeCut(files, inputs);
+  assert.equal(native.check.valid, true);
+  assert.equal(native.check.regions, 4);
+  assert.ok(native.quality.metrics.scaled_jacobian.min >= 0.6);
+  assert.deepEqual(await pageStats(), native.quality);
+});
+
 test('no console errors on the page', () => {
   assert.deepEqual(browser.errors, []);
 });

@@ -13,10 +13,10 @@ function cli(args) {
   return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 1 << 28 }));
 }
 
-// `hexcut cut` with the parameters the page used (state.inputs): its JSON report, whose
-// `quality` has the shape of the page's mesh.stats.
-export function nativeCut(model, inputs) {
-  const args = ['cut', model, '--cells', String(inputs.cells), '--keep', inputs.keep, '--smooth', String(inputs.smooth)];
+// `hexcut cut` of a model file (or several) with the parameters the page used (state.inputs):
+// its JSON report, whose `quality` has the shape of the page's mesh.stats.
+export function nativeCut(models, inputs) {
+  const args = ['cut', ...[models].flat(), '--cells', String(inputs.cells), '--keep', inputs.keep, '--smooth', String(inputs.smooth)];
   if (inputs.box) args.push('--box', inputs.box.join(','));
   else args.push('--margin', String(inputs.margin));
   if (!inputs.buffer) args.push('--no-buffer');
