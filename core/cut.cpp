@@ -212,8 +212,12 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (kept.fitted.mesh.num_hexes() == 0)
     return Status::error(
         "cut: no hexes are left (every cell is on the removed side; check --keep and the box)");
-  if (!mesh_again_if_poor(inputs, may_try_other_way, classify, result, kept, meshings) ||
-      !mesh_with_one_sheet_if_poor(inputs, may_try_other_way, classify, result, kept, meshings) ||
+  // A part poor with a sheet per crossing cutter is meshed again the other way first.
+  const bool meshed_again =
+      kept.fitted.crossing_sheets
+          ? mesh_with_one_sheet_if_poor(inputs, may_try_other_way, classify, result, kept, meshings)
+          : mesh_again_if_poor(inputs, may_try_other_way, classify, result, kept, meshings);
+  if (!meshed_again ||
       !mesh_with_creases_if_invalid(inputs, cutters, classify, result, kept, meshings))
     return Status::error("cancelled");
   result.stats = kept.stats;

@@ -20,10 +20,11 @@ struct InterfaceFace {
 
 // Two cutters meeting at less than about 35 degrees between their normals form no crease.
 constexpr double kSharpCosine = 0.81915204428899178968;  // cos(35 degrees)
-// Cutters of different sides that cross at 45 degrees or more everywhere they meet are
-// pillowed a sheet each: the corner hexes along their curve then span wedges of 45 to 135
-// degrees.
-constexpr double kClearCrossingCosine = 0.70710678118654752440;  // cos(45 degrees)
+// Cutters of different sides that cross at 15 degrees or more everywhere they meet are
+// pillowed a sheet each: the corner hexes along their curve then span wedges of 15 to 165
+// degrees (scaled Jacobian up to sin 15 = 0.26 at worst), where one sheet per region gives the
+// two buffer hexes of an acute wedge half its angle each.
+constexpr double kClearCrossingCosine = 0.96592582628906827;  // cos(15 degrees)
 
 // A fitted cell is acceptable unless it is degenerate or two of its corners have come closer
 // than this many cell sizes. Inverted cells are left to the smoother, which untangles them
@@ -243,7 +244,7 @@ class Fitter {
     }
   }
 
-  // Whether patches p and q cross at 45 degrees or more at the point of their curve nearest x.
+  // Whether patches p and q cross at 15 degrees or more at the point of their curve nearest x.
   bool crosses_clearly(const Vec3& x, int32_t p, int32_t q) const {
     NodeConstraint curve;
     curve.add_surface(p);

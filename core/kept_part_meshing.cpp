@@ -224,14 +224,18 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
 bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way,
                                  const std::function<std::vector<GridField>()>& classify,
                                  const CutResult& so_far, KeptPart& kept, int64_t& meshings) {
-  if (!kept.fitted.crossing_sheets || !kept.can_be_valid()) return true;
   const double best = grade(kept.fitted.mesh);
-  if (best >= kMeshAgainBelow) return true;
+  if (best >= kMeshAgainBelow || !kept.can_be_valid()) return true;
   CutOptions options = in.options;
   options.sheet_per_crossing_cutter = false;
+  const MeshingInputs one_sheet = inputs_with(in, options, in.unions, in.projection);
   double g;
-  KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
-  if (in.cancelled) return false;
+  KeptPart part =
+      mesh_again_with(one_sheet, options, may_try_other_way, classify, so_far, meshings, g);
+  if (in.cancelled ||
+      !mesh_again_if_poor(one_sheet, may_try_other_way, classify, so_far, part, meshings))
+    return false;
+  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
   const std::string note = "with a buffer sheet per crossing cutter the mesh was poor (" +
                            worst_text(best) +
                            "); meshed again with one sheet per region: " + worst_text(g);

@@ -71,10 +71,11 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
 
 // A buffer sheet per crossing cutter (core/buffer_layers.h) lifts the minima where cutters
 // cross, but where they cross near a third (the wavy sheet through the two cylinders at 16
-// cells, by their curve: 0.006 with every sweep count, 0.33 with one sheet per region) a
-// `kept` part meshed so can stay below kMeshAgainBelow: it is then meshed again with one sheet
-// per region, and the better by the worst hex is kept, with a warning that gives both. False
-// when cancelled.
+// cells, by their curve: 0.006 with every sweep count, 0.33 with one sheet per region) or at a
+// shallow angle, a `kept` part meshed so (`crossing_sheets`) can be below kMeshAgainBelow: it
+// is then meshed again with one sheet per region, as mesh_best_way and mesh_again_if_poor
+// would mesh it, and the better by the worst hex is kept, with a warning that gives both.
+// False when cancelled.
 bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way,
                                  const std::function<std::vector<GridField>()>& classify,
                                  const CutResult& so_far, KeptPart& kept, int64_t& meshings);

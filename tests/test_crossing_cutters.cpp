@@ -208,7 +208,7 @@ TEST_CASE("crossing cutters: a part left poor with a sheet per cutter is meshed 
   const CutResult& r = result.value();
   CHECK(r.check.valid());
   CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
-  CHECK(r.stats.meshings == 4);  // 20, 30 and 10 sweeps with a sheet per cutter, then one sheet
+  CHECK(r.stats.meshings == 2);  // a sheet per cutter, then one sheet per region
   REQUIRE(r.warnings.size() == 1);
   CHECK(r.warnings[0].find("meshed again with one sheet per region") != std::string::npos);
   CHECK(r.warnings[0].find(", kept") != std::string::npos);
