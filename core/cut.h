@@ -32,7 +32,7 @@ struct CutOptions {
   // flange's edges at 40 cells keep the volume within 0.2 % (0.85 % short without) but its
   // min scaled Jacobian is 0.32 (0.48 without).
   double crease_degrees = 180.0;
-  // Where cutters of different sides cross at 45 degrees or more, a buffer sheet per cutter
+  // Where cutters of different sides cross at 15 degrees or more, a buffer sheet per cutter
   // (core/buffer_layers.h); a part that is left poor so is meshed again without.
   bool sheet_per_crossing_cutter = true;
   // A cut whose estimated memory exceeds this is refused before anything is allocated.

@@ -230,12 +230,11 @@ bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way
   options.sheet_per_crossing_cutter = false;
   const MeshingInputs one_sheet = inputs_with(in, options, in.unions, in.projection);
   double g;
-  KeptPart part =
-      mesh_again_with(one_sheet, options, may_try_other_way, classify, so_far, meshings, g);
+  KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
   if (in.cancelled ||
       !mesh_again_if_poor(one_sheet, may_try_other_way, classify, so_far, part, meshings))
     return false;
-  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;  // after its retries
   const std::string note = "with a buffer sheet per crossing cutter the mesh was poor (" +
                            worst_text(best) +
                            "); meshed again with one sheet per region: " + worst_text(g);
