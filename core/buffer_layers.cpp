@@ -66,6 +66,7 @@ class SheetInserter {
       planes_only.planes = constraints_[node].planes;
       constraints_.push_back(planes_only);
       inward_.push_back(Vec3::Zero());
+      touched_.push_back(node);
     }
     return copy_of_[node];
   }
@@ -77,7 +78,7 @@ class SheetInserter {
     std::vector<BoundaryQuad>& quads = region.quads;
     const int32_t num_quads = static_cast<int32_t>(quads.size());
     const int32_t first_copy = mesh_.num_nodes(), first_sheet_hex = mesh_.num_hexes();
-    copy_of_.assign(first_copy, -1);
+    copy_of_.resize(first_copy, -1);  // the nodes earlier sheets added have none yet
     inward_.clear();
     auto in_sheet = [&](int32_t i) { return sheet_of(quads[i]) == sheet; };
     for (int32_t i = 0; i < num_quads; ++i) {
@@ -96,21 +97,19 @@ class SheetInserter {
       mesh_.hex_region.push_back(region.region);
     }
     const std::vector<BoundaryQuad> joins = side_faces(quads, in_sheet);
-    // A copy of a node on the region's faces in other sheets lies on their surfaces: the sheet
-    // ends on them.
-    for (int32_t i = 0; i < num_quads; ++i)
-      if (!in_sheet(i))
-        for (int32_t node : quads[i].nodes)
-          if (copy_of_[node] >= 0) constraints_[copy_of_[node]].add_surface(quads[i].patch);
     // The region's hexes, cells and earlier sheets' buffer hexes, and its other faces now use
-    // the copies.
+    // the copies; a copy of a node on the region's faces in other sheets lies on their
+    // surfaces: the sheet ends on them.
     for (int32_t h = 0; h < first_sheet_hex; ++h) {
       if (mesh_.hex_region[h] != region.region) continue;
       for (int k = 0; k < 8; ++k) use_copy(mesh_.hex_verts[8 * static_cast<size_t>(h) + k]);
     }
     for (int32_t i = 0; i < num_quads; ++i)
       if (!in_sheet(i))
-        for (int32_t& node : quads[i].nodes) use_copy(node);
+        for (int32_t& node : quads[i].nodes) {
+          if (copy_of_[node] >= 0) constraints_[copy_of_[node]].add_surface(quads[i].patch);
+          use_copy(node);
+        }
     quads.insert(quads.end(), joins.begin(), joins.end());
     const double thickness = options_.thickness;
     for (size_t i = 0; i < inward_.size(); ++i) {
@@ -122,6 +121,8 @@ class SheetInserter {
         p = project_to_constraint(p, constraint, surfaces_, options_.box);
       mesh_.set_node(c, p);
     }
+    for (int32_t node : touched_) copy_of_[node] = -1;
+    touched_.clear();
   }
 
   // The side faces of the new hexes on the rim of the sheet's faces that meet the region's
@@ -157,6 +158,7 @@ class SheetInserter {
   const int32_t num_cells_;
   std::vector<int32_t> copy_of_;  // per node before the sheet: its copy, or -1
   std::vector<Vec3> inward_;      // per copy: the area-weighted normal into the region
+  std::vector<int32_t> touched_;  // the nodes copied: their copy_of_ is reset after the sheet
 };
 
 }  // namespace

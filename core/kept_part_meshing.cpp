@@ -177,16 +177,19 @@ KeptPart mesh_best_way(const MeshingInputs& in, bool may_try_other_way,
 namespace {
 
 // The part meshed again with `options`, its cutters classified anew (their fields are gone
-// once fitted); its grade in `g` (-1 without hexes).
+// once fitted).
 KeptPart mesh_again_with(const MeshingInputs& in, const CutOptions& options, bool may_try_other_way,
                          const std::function<std::vector<GridField>()>& classify,
-                         const CutResult& so_far, int64_t& meshings, double& g) {
+                         const CutResult& so_far, int64_t& meshings) {
   const MeshingInputs inputs = inputs_with(in, options, in.unions, in.projection);
   std::vector<GridField> fields = classify();
   in.clock.end("classify");
-  KeptPart part = mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
-  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
-  return part;
+  return mesh_best_way(inputs, may_try_other_way, fields, so_far, meshings);
+}
+
+// grade() of a part meshed again; -1 without hexes.
+double grade_of(const KeptPart& part) {
+  return part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
 }
 
 }  // namespace
@@ -205,9 +208,9 @@ bool mesh_again_if_poor(const MeshingInputs& in, bool may_try_other_way,
     if (best >= kMeshAgainBelow) continue;
     CutOptions options = in.options;
     options.smooth_iterations = sweeps;
-    double g;
-    KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
+    KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings);
     if (in.cancelled) return false;
+    const double g = grade_of(part);
     note += std::string(again ? ", " : "; meshed again ") + "with " + std::to_string(sweeps) +
             ": " + worst_text(g);
     again = true;
@@ -229,12 +232,11 @@ bool mesh_with_one_sheet_if_poor(const MeshingInputs& in, bool may_try_other_way
   CutOptions options = in.options;
   options.sheet_per_crossing_cutter = false;
   const MeshingInputs one_sheet = inputs_with(in, options, in.unions, in.projection);
-  double g;
-  KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings, g);
+  KeptPart part = mesh_again_with(in, options, may_try_other_way, classify, so_far, meshings);
   if (in.cancelled ||
       !mesh_again_if_poor(one_sheet, may_try_other_way, classify, so_far, part, meshings))
     return false;
-  g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;  // after its retries
+  const double g = grade_of(part);
   const std::string note = "with a buffer sheet per crossing cutter the mesh was poor (" +
                            worst_text(best) +
                            "); meshed again with one sheet per region: " + worst_text(g);
@@ -266,7 +268,7 @@ bool mesh_with_creases_if_invalid(const MeshingInputs& in, const std::vector<Tri
   in.clock.end("classify");
   KeptPart part = mesh_best_way(inputs, false, fields, so_far, meshings);
   if (in.cancelled) return false;
-  const double g = part.fitted.mesh.num_hexes() > 0 ? grade(part.fitted.mesh) : -1;
+  const double g = grade_of(part);
   char tried[120];
   std::snprintf(tried, sizeof tried,
                 "without crease capture the mesh stayed INVALID; meshed again with crease "
