@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,26 @@ struct Plane {
   double offset;
   double distance(const Vec3& p) const { return std::abs(normal.dot(p) - offset) / normal.norm(); }
 };
+
+// Every part of each of the shared models `files`, in order.
+std::vector<TriSurface> shared_models(std::initializer_list<const char*> files) {
+  std::vector<TriSurface> surfaces;
+  for (const char* file : files) {
+    auto set = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/" + file);
+    REQUIRE(set.ok());
+    surfaces.insert(surfaces.end(), set->surfaces.begin(), set->surfaces.end());
+  }
+  return surfaces;
+}
+
+// A cut of the paper's block at `cells`, all four regions kept.
+CutOptions block_keeping_all(int64_t cells) {
+  CutOptions options;
+  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  options.cells = cells;
+  options.keep = Keep::kAll;
+  return options;
+}
 
 // The mesh edges with both ends on both planes (within a millionth of a cell).
 std::vector<std::pair<Vec3, Vec3>> edges_on_both(const CutResult& r, const Plane& a,
@@ -53,10 +74,7 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   b.name = "b";
   const double neither = 0.181586, behind_b_only = 0.45 - neither;
   const double behind_both = 0.47 - behind_b_only, behind_a_only = 0.55 - behind_both;
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 24;
-  options.keep = Keep::kAll;
+  CutOptions options = block_keeping_all(24);
   Result<CutResult> result = cut({a, b}, options);
   REQUIRE(result.ok());
   const CutResult& r = result.value();
@@ -105,18 +123,12 @@ TEST_CASE("crossing cutters: a sheet through a solid at a shallow angle is label
   // once left grid vertices non-manifold (6 at 20 cells, 128 at 24, 314 at 40), so a region's
   // boundary was not manifold there whatever the smoothing did. Unsmoothed, the mesh has
   // the hexes that snapping inverts, but no face in three hexes and no non-manifold edge.
-  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
-  auto torus = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/torus.glb");
-  REQUIRE(sheet.ok());
-  REQUIRE(torus.ok());
+  const std::vector<TriSurface> cutters = shared_models({"wavy_sheet.glb", "torus.glb"});
   for (const int64_t cells : {20, 24, 40}) {
     CAPTURE(cells);
-    CutOptions options;
-    options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-    options.cells = cells;
-    options.keep = Keep::kAll;
+    CutOptions options = block_keeping_all(cells);
     options.smooth_iterations = 0;
-    Result<CutResult> result = cut({sheet->surfaces[0], torus->surfaces[0]}, options);
+    Result<CutResult> result = cut(cutters, options);
     REQUIRE(result.ok());
     const CutResult& r = result.value();
     CHECK(r.stats.nonmanifold_vertices == 0);
@@ -133,15 +145,8 @@ TEST_CASE("crossing cutters: mesh edges follow the curve where the wavy sheet cr
   // ran across buffer quads' diagonals and left gaps in the chain of edges on both surfaces
   // (3.9 cells from the curve at 20 cells, 6.3 at 40; min scaled Jacobian 0.15 / 0.14); with a
   // sheet per cutter 0.025 / 0.024 cells and 0.68 / 0.67.
-  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
-  auto sphere = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/sphere.glb");
-  REQUIRE(sheet.ok());
-  REQUIRE(sphere.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 20;
-  options.keep = Keep::kAll;
-  Result<CutResult> result = cut({sheet->surfaces[0], sphere->surfaces[0]}, options);
+  Result<CutResult> result =
+      cut(shared_models({"wavy_sheet.glb", "sphere.glb"}), block_keeping_all(20));
   REQUIRE(result.ok());
   const CutResult& r = result.value();
   CHECK(r.check.valid());
@@ -194,16 +199,8 @@ TEST_CASE("crossing cutters: a part left poor with a sheet per cutter is meshed 
   // The wavy sheet through the two cylinders at 16 cells, both sides kept: with a sheet per
   // cutter the hexes where the sheet crosses the cylinders' curve stay nearly flat with every
   // sweep count (0.006); with one sheet per region, 0.33.
-  auto sheet = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/wavy_sheet.glb");
-  auto cylinders = load_cutters(std::string(HEXCUT_MODELS_DIR) + "/two_cylinders.glb");
-  REQUIRE(sheet.ok());
-  REQUIRE(cylinders.ok());
-  CutOptions options;
-  options.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
-  options.cells = 16;
-  options.keep = Keep::kAll;
   Result<CutResult> result =
-      cut({sheet->surfaces[0], cylinders->surfaces[0], cylinders->surfaces[1]}, options);
+      cut(shared_models({"wavy_sheet.glb", "two_cylinders.glb"}), block_keeping_all(16));
   REQUIRE(result.ok());
   const CutResult& r = result.value();
   CHECK(r.check.valid());
