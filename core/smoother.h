@@ -61,6 +61,11 @@ inline bool beats(double worst, double badness, double best_worst, double best_b
          (soft && worst >= best_worst && badness < best_badness * (1 - 1e-3));
 }
 
+// Whether a length can scale the steps of a search that halves them down to a fraction of
+// it: zero (coincident nodes, as a buffer copy with no inward direction leaves) or infinity
+// would halve forever.
+inline bool is_step_scale(double length) { return length > 0 && std::isfinite(length); }
+
 class Smoother {
  public:
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,

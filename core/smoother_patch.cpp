@@ -13,6 +13,7 @@ bool Smoother::optimise_patch(int32_t hex) {
   const SoftMin soft{worst};
   const double cutoff = kSoftMinReach * worst;
   const double length = hex_edge_length(hex);
+  if (!is_step_scale(length)) return false;
   bool moved = false;
   for (int iteration = 0; iteration < kPatchIterations; ++iteration) {
     if (!patch_directions(soft, cutoff)) break;

@@ -50,6 +50,7 @@ bool Smoother::optimise_node(int32_t node, bool soft, std::vector<double>& scrat
   // A node searched before starts at twice its last successful step: it is near its
   // optimum, and the coarse levels would be evaluated in vain.
   const double max_step = 0.25 * mean_edge_length(node), min_step = max_step / 32;
+  if (!is_step_scale(max_step)) return false;
   double step = last_step_[node] > 0 ? std::min(max_step, 2.0 * last_step_[node]) : max_step;
   double last_success = min_step;
   // Of the hex qualities that local_quality left in the scratch.
@@ -130,6 +131,7 @@ bool Smoother::optimise_edge(int32_t a, int32_t b) {
   double best_badness;
   double best_worst = evaluate(pa, pb, -INFINITY, best_badness);
   const double length = (b0 - a0).norm();
+  if (!is_step_scale(length)) return false;
   bool moved = false;
   ProjectionMemo memo_a, memo_b;
   for (double step = 0.2 * length; step >= 0.01 * length; step *= 0.5) {

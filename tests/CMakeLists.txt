@@ -35,6 +35,7 @@ add_executable(hexcut_tests
   test_touching_solids.cpp
   test_crossing_cutters.cpp
   test_buffer_layers.cpp
+  test_smoother_searches.cpp
   test_threads.cpp
 )
 target_link_libraries(hexcut_tests PRIVATE hexcut_core hexcut_fuzz_bodies hexcut_catch_main
