@@ -144,7 +144,13 @@ Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& 
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
     const TriSurface& piece = cutters.pieces[p];
     if (piece.closed) continue;
-    for (const auto& [u, v] : boundary_edges(piece)) {
+    const auto rim = boundary_edges(piece);
+    if (rim.empty())
+      return Status::error("cutter '" + cutters.inputs[cutters.source[p]].name +
+                           "': its surface has no rim but is not closed (edges in more than two "
+                           "triangles, or one-sided), so it bounds no solid and has no two sides "
+                           "to split the block into; repair it into a closed surface or a sheet");
+    for (const auto& [u, v] : rim) {
       const std::optional<Vec3> inside =
           segment_point_in_box(piece.vertices[u], piece.vertices[v], inner);
       if (!inside) continue;

@@ -36,7 +36,8 @@ Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
 // An open cutter splits the block only where it reaches past the box: an error naming the
 // cutter and a point where its rim runs inside the box deeper than a tenth of a cell (the
 // sides of a sheet are undefined beyond its rim, so the regions would be made up there).
-// `default_box` adds the advice that the default box holds every cutter whole.
+// `default_box` adds the advice that the default box holds every cutter whole. A surface that
+// is neither closed nor has a rim (non-manifold, one-sided) is an error too.
 Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& grid,
                                    bool default_box);
 

@@ -124,6 +124,10 @@ Result<CutterSet> load(std::string_view bytes, const std::string& source,
       set.warnings.push_back(part + std::to_string(r.duplicate_dropped) +
                              " duplicate triangles dropped");
     }
+    if (r.rewound > 0) {
+      set.warnings.push_back(part + std::to_string(r.rewound) +
+                             " triangles wound against their neighbours reversed");
+    }
     if (r.triangles == 0) {
       set.warnings.push_back(part + "no triangles; skipped");
       continue;

@@ -55,6 +55,7 @@ json to_json(const CutterSet& set) {
         {"duplicate_dropped", r.duplicate_dropped},
         {"open_edges", r.open_edges},
         {"nonmanifold_edges", r.nonmanifold_edges},
+        {"rewound_triangles", r.rewound},
         {"inconsistent_edges", r.inconsistent_edges},
         {"self_intersecting_pairs", r.self_intersecting_pairs},
         {"closed", r.closed},

@@ -121,6 +121,66 @@ void count_edges(const std::vector<Triangle>& triangles, SurfaceReport* r) {
   });
 }
 
+// Reverses triangles so that the two triangles of each edge run through it opposite ways, in
+// every part joined by such edges that allows it (an orientable one; a Moebius strip does
+// not, and stays as it is), keeping the winding of the greater number of its triangles.
+// Returns how many it reversed.
+int64_t rewind_consistently(std::vector<Triangle>& triangles) {
+  const int32_t n = static_cast<int32_t>(triangles.size());
+  // Per triangle, up to three neighbours across edges of two triangles, and whether the two
+  // run through that edge the same way (one of them must be reversed relative to the other).
+  std::vector<int32_t> neighbour(3 * static_cast<size_t>(n), -1);
+  std::vector<uint8_t> same(3 * static_cast<size_t>(n), 0), used(n, 0);
+  bool any_same = false;
+  const std::vector<EdgeUse> uses = edge_uses(triangles);
+  for_each_edge(uses, [&](size_t first, size_t last) {
+    if (last - first != 2) return;
+    const EdgeUse &a = uses[first], &b = uses[first + 1];
+    const bool alike = a.forward == b.forward;
+    any_same = any_same || alike;
+    for (const auto& [from, to] : {std::pair{a.triangle, b.triangle}, {b.triangle, a.triangle}}) {
+      const size_t slot = 3 * static_cast<size_t>(from) + used[from]++;
+      neighbour[slot] = to;
+      same[slot] = alike;
+    }
+  });
+  if (!any_same) return 0;
+  std::vector<int8_t> reverse(n, -1);
+  std::vector<int32_t> part;
+  int64_t reversed = 0;
+  for (int32_t seed = 0; seed < n; ++seed) {
+    if (reverse[seed] >= 0) continue;
+    part.assign(1, seed);
+    reverse[seed] = 0;
+    bool orientable = true;
+    for (size_t i = 0; i < part.size(); ++i) {
+      const int32_t t = part[i];
+      for (int k = 0; k < 3; ++k) {
+        const int32_t u = neighbour[3 * static_cast<size_t>(t) + k];
+        if (u < 0) continue;
+        const int8_t wanted =
+            static_cast<int8_t>(reverse[t] ^ same[3 * static_cast<size_t>(t) + k]);
+        if (reverse[u] < 0) {
+          reverse[u] = wanted;
+          part.push_back(u);
+        } else if (reverse[u] != wanted) {
+          orientable = false;
+        }
+      }
+    }
+    if (!orientable) continue;
+    const size_t marked = static_cast<size_t>(
+        std::count_if(part.begin(), part.end(), [&](int32_t t) { return reverse[t] == 1; }));
+    const int8_t reversed_mark = 2 * marked > part.size() ? 0 : 1;
+    for (int32_t t : part)
+      if (reverse[t] == reversed_mark) {
+        std::swap(triangles[t][1], triangles[t][2]);
+        ++reversed;
+      }
+  }
+  return reversed;
+}
+
 void measure(const std::vector<Vec3>& v, const std::vector<Triangle>& triangles, SurfaceReport* r) {
   if (v.empty()) return;
   r->bbox = bounds_of(v);
@@ -211,6 +271,7 @@ CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices
   for (Triangle& t : triangles) t = {id[t[0]], id[t[1]], id[t[2]]};
   r.vertices = static_cast<int64_t>(s.vertices.size());
 
+  r.rewound = rewind_consistently(triangles);
   count_edges(triangles, &r);
   r.closed = !triangles.empty() && r.open_edges == 0 && r.nonmanifold_edges == 0 &&
              r.inconsistent_edges == 0;
@@ -301,6 +362,7 @@ std::vector<std::string> surface_problems(const SurfaceReport& r) {
   add(r.duplicate_dropped, "duplicate triangles dropped");
   add(r.open_edges, "open edges");
   add(r.nonmanifold_edges, "non-manifold edges");
+  add(r.rewound, "triangles reversed to agree with their neighbours");
   add(r.inconsistent_edges, "inconsistently oriented edges");
   if (r.flipped) problems.push_back("wound inward: flipped to outward");
   if (r.self_intersecting_pairs > 0) {

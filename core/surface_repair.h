@@ -32,7 +32,8 @@ struct SurfaceReport {
   int64_t duplicate_dropped = 0;   // copies of another triangle wound the same way
   int64_t open_edges = 0;          // in one triangle only
   int64_t nonmanifold_edges = 0;   // in more than two triangles
-  int64_t inconsistent_edges = 0;  // in two triangles that run through it the same way
+  int64_t rewound = 0;             // triangles reversed to run each edge opposite to the other
+  int64_t inconsistent_edges = 0;  // in two triangles that still run through it the same way
   bool closed = false;             // no open, non-manifold or inconsistent edge
   bool flipped = false;            // closed but wound inward, so every triangle was reversed
   std::string cavity_of;           // closed, wound inward inside this surface: a cavity of it
@@ -51,8 +52,9 @@ struct CheckedSurface {
 
 // Welds vertices of exactly equal position (never across surfaces), drops degenerate triangles
 // and coincident ones (a triangle and its reverse whose edges other triangles also use on both
-// sides, a face two touching solids share; all but one of the copies wound alike), then checks
-// and measures the rest as one surface.
+// sides, a face two touching solids share; all but one of the copies wound alike), reverses the
+// triangles wound against their neighbours (against most of their part), then checks and
+// measures the rest as one surface.
 CheckedSurface repair_surface(const RawSurface& raw);
 
 // The same, but one surface per edge-connected component, in the order of their first

@@ -222,6 +222,18 @@ TEST_CASE("hostile cut: an open cutter whose rim runs inside the box is refused,
   }
 }
 
+TEST_CASE("hostile cut: a surface neither closed nor with a rim is refused, named") {
+  // A sphere with the triangles of one half wound the other way, not closed (as given to the
+  // library; the readers turn such triangles back): every edge in two triangles, so it has no
+  // rim, and no inside either.
+  TriSurface mixed = sphere();
+  for (auto& t : mixed.triangles)
+    if (mixed.vertices[t[0]].x() > 0) std::swap(t[1], t[2]);
+  mixed.closed = false;
+  mixed.name = "mixed";
+  check_refused({mixed}, small(), "cutter 'mixed': its surface has no rim but is not closed");
+}
+
 TEST_CASE("hostile cut: a self-intersecting closed cutter is refused for keep inside/outside") {
   TriSurface dented = sphere();
   dented.vertices[0] = -1.6 * dented.vertices[0];

@@ -236,13 +236,72 @@ TEST_CASE("cutter_io: open, inverted and mixed-winding spheres load with their p
     CHECK(tet_volume(set->surfaces[0]) == Approx(0.1792063).margin(1e-6));
   }
   {
+    // The triangles of its x > 0 half reversed: those, the fewer, are turned back.
     Result<CutterSet> set = load_cutters(model_path("bad/mixed_winding_sphere.glb"));
     const SurfaceReport r = only_report(set);
-    CHECK(r.inconsistent_edges > 0);
+    CHECK(r.rewound == 2528);
+    CHECK(r.inconsistent_edges == 0);
     CHECK(r.open_edges == 0);
-    CHECK_FALSE(r.closed);
+    CHECK(r.closed);
     CHECK_FALSE(r.flipped);
-    CHECK(surface_orientation(r) == "inconsistent");
+    CHECK(surface_orientation(r) == "outward");
+    CHECK(r.signed_volume == Approx(0.1792063).margin(1e-6));
+    CHECK(tet_volume(set->surfaces[0]) == Approx(0.1792063).margin(1e-6));
+    CHECK(any_has(set->warnings, "2528 triangles wound against their neighbours reversed"));
+  }
+}
+
+TEST_CASE("cutter_io: triangles wound against their neighbours are reversed, the most kept") {
+  auto cube_with_reversed = [](int count) {
+    Triangles triangles = cube_triangles();
+    for (int i = 0; i < count; ++i) std::swap(triangles[i][1], triangles[i][2]);
+    return from_bytes(binary_stl(cube_corners(), triangles), "cube.stl");
+  };
+  {
+    const Result<CutterSet> set = cube_with_reversed(1);
+    const SurfaceReport& r = only_report(set);
+    CHECK(r.rewound == 1);
+    CHECK(r.closed);
+    CHECK_FALSE(r.flipped);
+    CHECK(r.signed_volume == Approx(1.0).margin(1e-12));
+    CHECK(any_has(set->warnings, "1 triangles wound against their neighbours reversed"));
+  }
+  {
+    // Seven of twelve reversed: the five others are turned to agree with them, inward, and
+    // the closed surface is then turned outward as a whole.
+    const Result<CutterSet> set = cube_with_reversed(7);
+    const SurfaceReport& r = only_report(set);
+    CHECK(r.rewound == 5);
+    CHECK(r.closed);
+    CHECK(r.flipped);
+    CHECK(tet_volume(set->surfaces[0]) == Approx(1.0).margin(1e-12));
+  }
+  {
+    // A Moebius strip has no consistent winding: it stays as it came, reported inconsistent.
+    const int segments = 12;
+    std::vector<Vec3> corners;
+    for (int k = 0; k < segments; ++k) {
+      const double angle = 2 * M_PI * k / segments;
+      const Vec3 centre(std::cos(angle), std::sin(angle), 0);
+      const Vec3 across =
+          0.2 * (std::cos(angle / 2) * centre + std::sin(angle / 2) * Vec3::UnitZ());
+      corners.push_back(centre + across);
+      corners.push_back(centre - across);
+    }
+    Triangles triangles;
+    for (int k = 0; k < segments; ++k) {
+      const uint32_t a = 2 * k, b = 2 * k + 1;
+      // After the last segment the strip comes back turned over: the sides swap.
+      const uint32_t c = k + 1 < segments ? a + 2 : 1, d = k + 1 < segments ? b + 2 : 0;
+      triangles.push_back({a, b, d});
+      triangles.push_back({a, d, c});
+    }
+    const Result<CutterSet> set = from_bytes(binary_stl(corners, triangles), "moebius.stl");
+    const SurfaceReport& r = only_report(set);
+    CHECK(r.rewound == 0);
+    CHECK(r.inconsistent_edges > 0);
+    CHECK(r.open_edges > 0);
+    CHECK_FALSE(r.closed);
   }
 }
 

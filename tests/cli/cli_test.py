@@ -177,6 +177,21 @@ def inspect():
                    "not_gltf.glb", "no_mesh.glb", "empty.stl", "empty_mesh.glb",
                    "missing_buffer.gltf"}
     check(must_refuse <= refused, f"inspect: not refused: {sorted(must_refuse - refused)}")
+    # Those that load are cut (within run()'s timeout: the mixed-winding sphere, taken for a
+    # sheet without a rim, once ran for minutes): a mesh, or a refusal naming the cutter.
+    for name in sorted(set(os.listdir(bad)) - refused):
+        rc, out, err = run("cut", os.path.join(bad, name), "--cells", "20", "-o", work("bad.vtu"))
+        check(rc in (0, 1), f"cut {name}: exit {rc}\n{err}")
+        check(rc == 0 or "cutter '" in err, f"cut {name}: message {err!r}")
+    # Its reversed half turned back, it is the sphere.
+    sphere = json_of(["cut", os.path.join(MODELS, "sphere.glb"), "--cells", "20",
+                      "-o", work("s.vtu"), "--json"])
+    out, _ = expect(["cut", os.path.join(bad, "mixed_winding_sphere.glb"), "--cells", "20",
+                     "-o", work("m.vtu"), "--json"], 0,
+                    stderr_has=["2528 triangles wound against their neighbours reversed"])
+    mixed = json.loads(out)
+    check(mixed["valid"] and mixed["counts"]["hexes"] == sphere["counts"]["hexes"],
+          f"cut mixed_winding_sphere: {mixed['counts']} against {sphere['counts']}")
     expect(["inspect", work("nothing.glb")], 1, stderr_has=["nothing.glb"])
 
 
