@@ -255,6 +255,47 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
     }
 }
 
+void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
+                                      const std::vector<GridField>& fields,
+                                      std::vector<std::string>& warnings) {
+  const double near = 0.5 * grid.spacing().minCoeff();
+  const int32_t count[3] = {grid.nx + 1, grid.ny + 1, grid.nz + 1};
+  static const char* const kFaceNames[6] = {"x0", "x1", "y0", "y1", "z0", "z1"};
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    if (!cutters.pieces[p].closed) continue;
+    const std::vector<double>& sdf = fields[p].sdf;
+    // Holding no node, it touches the block from outside, if at all (and changes no cell).
+    if (std::none_of(sdf.begin(), sdf.end(), [](double d) { return d < 0; })) continue;
+    for (int face = 0; face < 6; ++face) {
+      // The face's nodes: `axis` fixed at its first or last node, the other two free.
+      const int axis = face / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
+      bool crosses = false;
+      int32_t nearest = -1;
+      double gap = near;
+      std::array<int32_t, 3> ijk;
+      ijk[axis] = face % 2 ? count[axis] - 1 : 0;
+      for (ijk[v] = 0; ijk[v] < count[v]; ++ijk[v])
+        for (ijk[u] = 0; ijk[u] < count[u]; ++ijk[u]) {
+          const int32_t node = grid.node_id(ijk[0], ijk[1], ijk[2]);
+          crosses = crosses || sdf[node] < 0;
+          if (sdf[node] >= 0 && sdf[node] < gap) {
+            gap = sdf[node];
+            nearest = node;
+          }
+        }
+      if (crosses || nearest < 0) continue;
+      const auto [i, j, k] = grid.node_ijk(nearest);
+      warnings.push_back("cutter '" + cutters.inputs[cutters.source[p]].name +
+                         "' comes within half a cell of the box face " + kFaceNames[face] +
+                         " near " + point_text(grid.node_position(i, j, k)) +
+                         " without crossing it (touching it, or apart by less than the cells "
+                         "resolve): the block is pinched there, so the hexes near it may be poor "
+                         "or invalid; let the cutter cross the face, move it or the face, or use "
+                         "more cells");
+    }
+  }
+}
+
 Status check_self_intersections(const CutterPieces& cutters, Keep keep,
                                 std::vector<std::string>& warnings) {
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {

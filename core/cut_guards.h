@@ -56,6 +56,13 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
                                   const std::vector<GridField>& fields,
                                   std::vector<std::string>& warnings);
 
+// The same for a closed piece and a face of the box: a node of the face within half a cell
+// outside the piece, and none inside it. A warning per piece and face, naming the face (x0 for
+// the face of least x, ..., z1) and the node.
+void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
+                                      const std::vector<GridField>& fields,
+                                      std::vector<std::string>& warnings);
+
 // A closed piece that intersects itself is an error when `keep` needs its inside (inside or
 // outside), a warning for keep all; an open piece that does is a warning. Messages name the
 // cutter, a crossing pair of its triangles (indices into the cutter as given) and a point.

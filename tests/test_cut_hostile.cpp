@@ -297,6 +297,23 @@ TEST_CASE("hostile cut: closed cutters that touch without overlapping are named,
   }
 }
 
+TEST_CASE("hostile cut: a closed cutter that touches a box face from inside is named") {
+  CutOptions o = small(20);
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  // Tangent to the face z = 0.5 at (0, 0, 0.5), then a cell below it, then through it.
+  for (const double top : {0.5, 0.45, 0.55}) {
+    TriSurface s = icosphere(Vec3(0, 0, top - 0.35), 0.35, 3);
+    s.name = "s";
+    Result<CutResult> r = cut({s}, o);
+    REQUIRE(r.ok());
+    INFO(top);
+    CHECK(any_has(r->warnings,
+                  "cutter 's' comes within half a cell of the box face z1 near (0, 0, "
+                  "0.5) without crossing it") == (top == 0.5));
+    CHECK(r->warnings.size() == (top == 0.5 ? 1 : 0));
+  }
+}
+
 TEST_CASE("determinism: the same cut twice writes the same bytes") {
   CutOptions o = small(8);
   o.smooth_iterations = 3;
