@@ -107,8 +107,7 @@ void for_each_edge(const std::vector<EdgeUse>& uses, F&& f) {
   }
 }
 
-void count_edges(const std::vector<Triangle>& triangles, SurfaceReport* r) {
-  const std::vector<EdgeUse> uses = edge_uses(triangles);
+void count_edges(const std::vector<EdgeUse>& uses, SurfaceReport* r) {
   for_each_edge(uses, [&](size_t first, size_t last) {
     const size_t n = last - first;
     if (n == 1) {
@@ -124,15 +123,14 @@ void count_edges(const std::vector<Triangle>& triangles, SurfaceReport* r) {
 // Reverses triangles so that the two triangles of each edge run through it opposite ways, in
 // every part joined by such edges that allows it (an orientable one; a Moebius strip does
 // not, and stays as it is), keeping the winding of the greater number of its triangles.
-// Returns how many it reversed.
-int64_t rewind_consistently(std::vector<Triangle>& triangles) {
+// Returns how many it reversed (`uses`, the triangles' edge_uses(), then need making again).
+int64_t rewind_consistently(std::vector<Triangle>& triangles, const std::vector<EdgeUse>& uses) {
   const int32_t n = static_cast<int32_t>(triangles.size());
   // Per triangle, up to three neighbours across edges of two triangles, and whether the two
   // run through that edge the same way (one of them must be reversed relative to the other).
   std::vector<int32_t> neighbour(3 * static_cast<size_t>(n), -1);
   std::vector<uint8_t> same(3 * static_cast<size_t>(n), 0), used(n, 0);
   bool any_same = false;
-  const std::vector<EdgeUse> uses = edge_uses(triangles);
   for_each_edge(uses, [&](size_t first, size_t last) {
     if (last - first != 2) return;
     const EdgeUse &a = uses[first], &b = uses[first + 1];
@@ -271,8 +269,10 @@ CheckedSurface finish(const std::string& name, const std::vector<Vec3>& vertices
   for (Triangle& t : triangles) t = {id[t[0]], id[t[1]], id[t[2]]};
   r.vertices = static_cast<int64_t>(s.vertices.size());
 
-  r.rewound = rewind_consistently(triangles);
-  count_edges(triangles, &r);
+  std::vector<EdgeUse> uses = edge_uses(triangles);
+  r.rewound = rewind_consistently(triangles, uses);
+  if (r.rewound > 0) uses = edge_uses(triangles);
+  count_edges(uses, &r);
   r.closed = !triangles.empty() && r.open_edges == 0 && r.nonmanifold_edges == 0 &&
              r.inconsistent_edges == 0;
   measure(s.vertices, triangles, &r);
