@@ -266,6 +266,7 @@ void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpe
     const std::vector<double>& sdf = fields[p].sdf;
     // Holding no node, it touches the block from outside, if at all (and changes no cell).
     if (std::none_of(sdf.begin(), sdf.end(), [](double d) { return d < 0; })) continue;
+    std::string places;
     for (int face = 0; face < 6; ++face) {
       // The face's nodes: `axis` fixed at its first or last node, the other two free.
       const int axis = face / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -285,14 +286,17 @@ void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpe
         }
       if (crosses || nearest < 0) continue;
       const auto [i, j, k] = grid.node_ijk(nearest);
-      warnings.push_back("cutter '" + cutters.inputs[cutters.source[p]].name +
-                         "' comes within half a cell of the box face " + kFaceNames[face] +
-                         " near " + point_text(grid.node_position(i, j, k)) +
-                         " without crossing it (touching it, or apart by less than the cells "
-                         "resolve): the block is pinched there, so the hexes near it may be poor "
-                         "or invalid; let the cutter cross the face, move it or the face, or use "
-                         "more cells");
+      places += std::string(places.empty() ? "" : ", ") + "face " + kFaceNames[face] + " near " +
+                point_text(grid.node_position(i, j, k));
     }
+    if (places.empty()) continue;
+    warnings.push_back("cutter '" + cutters.inputs[cutters.source[p]].name +
+                       "' comes within half a cell of the box without crossing it (touching it, "
+                       "or apart by less than the cells resolve) at " +
+                       places +
+                       ": the block is pinched there, so the hexes near it may be poor or "
+                       "invalid; let the cutter cross the face, move it or the face, or use more "
+                       "cells");
   }
 }
 

@@ -57,8 +57,8 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
                                   std::vector<std::string>& warnings);
 
 // The same for a closed piece and a face of the box: a node of the face within half a cell
-// outside the piece, and none inside it. A warning per piece and face, naming the face (x0 for
-// the face of least x, ..., z1) and the node.
+// outside the piece, and none inside it. A warning per piece, naming each such face (x0 for
+// the face of least x, ..., z1) and its node nearest the piece.
 void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
                                       const std::vector<GridField>& fields,
                                       std::vector<std::string>& warnings);

@@ -308,10 +308,30 @@ TEST_CASE("hostile cut: a closed cutter that touches a box face from inside is n
     REQUIRE(r.ok());
     INFO(top);
     CHECK(any_has(r->warnings,
-                  "cutter 's' comes within half a cell of the box face z1 near (0, 0, "
-                  "0.5) without crossing it") == (top == 0.5));
+                  "cutter 's' comes within half a cell of the box without crossing it (touching "
+                  "it, or apart by less than the cells resolve) at face z1 near (0, 0, 0.5): "
+                  "the block is pinched there") == (top == 0.5));
     CHECK(r->warnings.size() == (top == 0.5 ? 1 : 0));
   }
+}
+
+TEST_CASE("hostile cut: a closed cutter touching several box faces is named once, with each") {
+  // The sphere of radius 0.35 in the box of half-width 0.35 touches all six faces.
+  CutOptions o = small(14);
+  o.box = Box{Vec3::Constant(-0.35), Vec3::Constant(0.35)};
+  TriSurface s = sphere();
+  s.name = "s";
+  Result<CutResult> r = cut({s}, o);
+  REQUIRE(r.ok());
+  int named = 0;
+  for (const std::string& w : r->warnings) {
+    if (w.find("cutter 's' comes within half a cell of the box") == std::string::npos) continue;
+    ++named;
+    for (const char* face : {"face x0 near (-0.35, ", "face x1 near (0.35, ", "face y0 near (",
+                             "face y1 near (", "face z0 near (", "face z1 near ("})
+      CHECK(w.find(face) != std::string::npos);
+  }
+  CHECK(named == 1);
 }
 
 TEST_CASE("determinism: the same cut twice writes the same bytes") {
