@@ -178,7 +178,7 @@ def inspect():
                    "missing_buffer.gltf"}
     check(must_refuse <= refused, f"inspect: not refused: {sorted(must_refuse - refused)}")
     # Those that load are cut (within run()'s timeout: the mixed-winding sphere, taken for a
-    # sheet without a rim, once ran for minutes): a mesh, or a refusal naming the cutter.
+    # sheet without a rim, once did not end): a mesh, or a refusal naming the cutter.
     for name in sorted(set(os.listdir(bad)) - refused):
         rc, out, err = run("cut", os.path.join(bad, name), "--cells", "20", "-o", work("bad.vtu"))
         check(rc in (0, 1), f"cut {name}: exit {rc}\n{err}")
