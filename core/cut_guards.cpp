@@ -255,48 +255,93 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
     }
 }
 
+namespace {
+
+// How a closed piece meets the grid nodes of a box face or edge: whether it holds one of them,
+// and else the one outside it nearest it within the reach asked for (or -1).
+struct BoxPartContact {
+  bool crossed = false;
+  int32_t near_node = -1;
+};
+
+// For the nodes whose index along each axis with fixed[axis] >= 0 is that one (a face has one
+// axis fixed, an edge two).
+BoxPartContact box_part_contact(const GridSpec& grid, const std::vector<double>& sdf,
+                                const std::array<int32_t, 3>& fixed, double reach) {
+  const int32_t count[3] = {grid.nx + 1, grid.ny + 1, grid.nz + 1};
+  int32_t first[3], last[3];
+  for (int a = 0; a < 3; ++a) {
+    first[a] = fixed[a] >= 0 ? fixed[a] : 0;
+    last[a] = fixed[a] >= 0 ? fixed[a] : count[a] - 1;
+  }
+  BoxPartContact contact;
+  double gap = reach;
+  for (int32_t k = first[2]; k <= last[2]; ++k)
+    for (int32_t j = first[1]; j <= last[1]; ++j)
+      for (int32_t i = first[0]; i <= last[0]; ++i) {
+        const int32_t node = grid.node_id(i, j, k);
+        if (sdf[node] < 0) return {true, -1};
+        if (sdf[node] < gap) {
+          gap = sdf[node];
+          contact.near_node = node;
+        }
+      }
+  return contact;
+}
+
+}  // namespace
+
 void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
                                       const std::vector<GridField>& fields,
                                       std::vector<std::string>& warnings) {
   const double near = 0.5 * grid.spacing().minCoeff();
-  const int32_t count[3] = {grid.nx + 1, grid.ny + 1, grid.nz + 1};
-  static const char* const kFaceNames[6] = {"x0", "x1", "y0", "y1", "z0", "z1"};
+  const int32_t last[3] = {grid.nx, grid.ny, grid.nz};
+  const std::string axis_name[3] = {"x", "y", "z"}, side_name[2] = {"0", "1"};
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
     if (!cutters.pieces[p].closed) continue;
     const std::vector<double>& sdf = fields[p].sdf;
     // Holding no node, it touches the block from outside, if at all (and changes no cell).
     if (std::none_of(sdf.begin(), sdf.end(), [](double d) { return d < 0; })) continue;
     std::string places;
-    for (int face = 0; face < 6; ++face) {
-      // The face's nodes: `axis` fixed at its first or last node, the other two free.
-      const int axis = face / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
-      bool crosses = false;
-      int32_t nearest = -1;
-      double gap = near;
-      std::array<int32_t, 3> ijk;
-      ijk[axis] = face % 2 ? count[axis] - 1 : 0;
-      for (ijk[v] = 0; ijk[v] < count[v]; ++ijk[v])
-        for (ijk[u] = 0; ijk[u] < count[u]; ++ijk[u]) {
-          const int32_t node = grid.node_id(ijk[0], ijk[1], ijk[2]);
-          crosses = crosses || sdf[node] < 0;
-          if (sdf[node] >= 0 && sdf[node] < gap) {
-            gap = sdf[node];
-            nearest = node;
+    auto add_place = [&](const std::string& what, int32_t node) {
+      const auto [i, j, k] = grid.node_ijk(node);
+      places +=
+          (places.empty() ? "" : ", ") + what + " near " + point_text(grid.node_position(i, j, k));
+    };
+    // The faces (x0 for the face of least x, ..., z1).
+    bool crossed[3][2];
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        std::array<int32_t, 3> fixed = {-1, -1, -1};
+        fixed[axis] = side ? last[axis] : 0;
+        const BoxPartContact c = box_part_contact(grid, sdf, fixed, near);
+        crossed[axis][side] = c.crossed;
+        if (c.near_node >= 0) add_place("face " + axis_name[axis] + side_name[side], c.near_node);
+      }
+    // The edges between two faces that it crosses, where it may pass by the edge (x0y1 between
+    // the faces x0 and y1); by an edge of a face it does not cross, that face was named.
+    for (int a = 0; a < 3; ++a)
+      for (int b = a + 1; b < 3; ++b)
+        for (int side_a = 0; side_a < 2; ++side_a)
+          for (int side_b = 0; side_b < 2; ++side_b) {
+            if (!crossed[a][side_a] || !crossed[b][side_b]) continue;
+            std::array<int32_t, 3> fixed = {-1, -1, -1};
+            fixed[a] = side_a ? last[a] : 0;
+            fixed[b] = side_b ? last[b] : 0;
+            const BoxPartContact c = box_part_contact(grid, sdf, fixed, near);
+            if (c.near_node >= 0)
+              add_place(
+                  "edge " + axis_name[a] + side_name[side_a] + axis_name[b] + side_name[side_b],
+                  c.near_node);
           }
-        }
-      if (crosses || nearest < 0) continue;
-      const auto [i, j, k] = grid.node_ijk(nearest);
-      places += std::string(places.empty() ? "" : ", ") + "face " + kFaceNames[face] + " near " +
-                point_text(grid.node_position(i, j, k));
-    }
     if (places.empty()) continue;
     warnings.push_back("cutter '" + cutters.inputs[cutters.source[p]].name +
                        "' comes within half a cell of the box without crossing it (touching it, "
                        "or apart by less than the cells resolve) at " +
                        places +
                        ": the block is pinched there, so the hexes near it may be poor or "
-                       "invalid; let the cutter cross the face, move it or the face, or use more "
-                       "cells");
+                       "invalid; let the cutter cross the box there, move it or the box, or use "
+                       "more cells");
   }
 }
 

@@ -56,9 +56,10 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
                                   const std::vector<GridField>& fields,
                                   std::vector<std::string>& warnings);
 
-// The same for a closed piece and a face of the box: a node of the face within half a cell
-// outside the piece, and none inside it. A warning per piece, naming each such face (x0 for
-// the face of least x, ..., z1) and its node nearest the piece.
+// The same for a closed piece and the box: a face with a node within half a cell outside the
+// piece and none inside it, or such an edge between two faces the piece crosses (passing by
+// the edge). A warning per piece, naming each such face (x0 for the face of least x, ..., z1)
+// or edge (x0y1 between the faces x0 and y1) and its node nearest the piece.
 void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
                                       const std::vector<GridField>& fields,
                                       std::vector<std::string>& warnings);

@@ -334,6 +334,23 @@ TEST_CASE("hostile cut: a closed cutter touching several box faces is named once
   CHECK(named == 1);
 }
 
+TEST_CASE("hostile cut: a closed cutter that passes by a box edge, crossing its faces, is named") {
+  // The edge x = -0.2, y = -0.3 lies 0.0106 outside the sphere (a third of a cell at 31 cells),
+  // which crosses both faces and the face z = -0.1 (and the edges between those).
+  CutOptions o = small(31);
+  o.box = Box{Vec3(-0.2, -0.3, -0.1), Vec3(0.8, 0.7, 0.9)};
+  TriSurface s = icosphere(Vec3::Zero(), 0.35, 3);
+  s.name = "s";
+  Result<CutResult> r = cut({s}, o);
+  REQUIRE(r.ok());
+  REQUIRE(r->warnings.size() == 1);
+  INFO(r->warnings[0]);
+  CHECK(r->warnings[0].find("cutter 's' comes within half a cell of the box without crossing it "
+                            "(touching it, or apart by less than the cells resolve) at edge x0y0 "
+                            "near (-0.2, -0.3, ") == 0);
+  CHECK(r->warnings[0].find("face") == std::string::npos);
+}
+
 TEST_CASE("determinism: the same cut twice writes the same bytes") {
   CutOptions o = small(8);
   o.smooth_iterations = 3;
