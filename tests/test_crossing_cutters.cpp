@@ -44,12 +44,9 @@ CutOptions block_keeping_all(int64_t cells) {
   return options;
 }
 
-// The mesh edges with both ends on both planes (within a millionth of a cell).
-std::vector<std::pair<Vec3, Vec3>> edges_on_both(const CutResult& r, const Plane& a,
-                                                 const Plane& b) {
-  auto on_both = [&](const Vec3& p) {
-    return a.distance(p) < 1e-6 * r.stats.cell_size && b.distance(p) < 1e-6 * r.stats.cell_size;
-  };
+// The mesh edges with both ends where `on_both` holds (on both surfaces of a crossing).
+template <class OnBoth>
+std::vector<std::pair<Vec3, Vec3>> edges_on_both(const CutResult& r, OnBoth&& on_both) {
   std::vector<std::pair<Vec3, Vec3>> edges;
   for (int32_t h = 0; h < r.mesh.num_hexes(); ++h)
     for (const auto& e : kHexEdges) {
@@ -89,7 +86,11 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
   // Mesh edges run along the whole crossing line: y = t, x = (-0.0175 - 0.125 t) / 0.95,
   // z = 0.05 + 0.2 x + 0.1 t, inside the block for every t in [-0.5, 0.5].
   const Plane plane_a{Vec3(-0.2, -0.1, 1), 0.05}, plane_b{Vec3(1, 0.15, -0.25), -0.03};
-  const auto line = edges_on_both(r, plane_a, plane_b);
+  // The mesh edges with both ends on both planes (within a millionth of a cell).
+  const auto line = edges_on_both(r, [&](const Vec3& p) {
+    return plane_a.distance(p) < 1e-6 * r.stats.cell_size &&
+           plane_b.distance(p) < 1e-6 * r.stats.cell_size;
+  });
   REQUIRE_FALSE(line.empty());
   double farthest = 0;
   for (double t = -0.5; t <= 0.5; t += 0.002) {
@@ -97,9 +98,7 @@ TEST_CASE("crossing cutters: two tilted planes, all four regions kept") {
     const Vec3 p(x, t, 0.05 + 0.2 * x + 0.1 * t);
     REQUIRE(plane_a.distance(p) < 1e-12);
     REQUIRE(plane_b.distance(p) < 1e-12);
-    double d = INFINITY;
-    for (const auto& [a, b] : line) d = std::min(d, test::segment_distance(p, a, b));
-    farthest = std::max(farthest, d);
+    farthest = std::max(farthest, test::distance_to_segments(p, line));
   }
   CHECK(farthest <= 0.1 * r.stats.cell_size);
   const auto volumes = region_volumes(r.mesh);
@@ -165,12 +164,7 @@ TEST_CASE("crossing cutters: mesh edges follow the curve where the wavy sheet cr
   auto on_both = [&](const Vec3& p) {
     return std::abs(p.norm() - 0.35) < 0.02 * h && std::abs(p.z() - wave(p.x(), p.y())) < 0.02 * h;
   };
-  std::vector<std::pair<Vec3, Vec3>> chain;
-  for (int32_t hex = 0; hex < r.mesh.num_hexes(); ++hex)
-    for (const auto& e : kHexEdges) {
-      const Vec3 p = r.mesh.node(r.mesh.hex(hex)[e[0]]), q = r.mesh.node(r.mesh.hex(hex)[e[1]]);
-      if (on_both(p) && on_both(q)) chain.emplace_back(p, q);
-    }
+  const auto chain = edges_on_both(r, on_both);
   REQUIRE_FALSE(chain.empty());
   // The curve, a point per half degree of azimuth: on the sphere's meridian, where it meets
   // the sheet (bisection of the height above the sheet, positive at the top).
@@ -187,10 +181,7 @@ TEST_CASE("crossing cutters: mesh edges follow the curve where the wavy sheet cr
       const Vec3 p = point(mid);
       (p.z() > wave(p.x(), p.y()) ? above : below) = mid;
     }
-    const Vec3 p = point(above);
-    double d = INFINITY;
-    for (const auto& [a, b] : chain) d = std::min(d, test::segment_distance(p, a, b));
-    farthest = std::max(farthest, d);
+    farthest = std::max(farthest, test::distance_to_segments(point(above), chain));
   }
   CHECK(farthest <= 0.1 * h);
 }

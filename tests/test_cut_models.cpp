@@ -84,11 +84,7 @@ double chain_distance_in_cells(const CutResult& r, const TriSurface& cutter, dou
   for (const auto& [edge, side] : sides)
     if (side == 3) chain.emplace_back(r.mesh.node(edge.first), r.mesh.node(edge.second));
   double worst = chain.empty() ? INFINITY : 0;
-  for (const Vec3& p : curve) {
-    double d = INFINITY;
-    for (const auto& [a, b] : chain) d = std::min(d, test::segment_distance(p, a, b));
-    worst = std::max(worst, d);
-  }
+  for (const Vec3& p : curve) worst = std::max(worst, test::distance_to_segments(p, chain));
   for (const auto& [a, b] : chain) {
     double d = INFINITY;
     for (const Vec3& p : curve) d = std::min(d, ((a + b) / 2 - p).norm());
