@@ -1,6 +1,8 @@
 #include "core/buffer_layers.h"
 
 #include <algorithm>
+#include <map>
+#include <unordered_map>
 
 namespace hexcut {
 namespace {
@@ -39,35 +41,59 @@ const QuadEdge* find_edge(const std::vector<QuadEdge>& edges, const QuadEdge& e)
 class SheetInserter {
  public:
   SheetInserter(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                const std::vector<SurfaceQuery>& surfaces, const BufferOptions& options)
+                const std::vector<SurfaceQuery>& surfaces, const BufferOptions& options,
+                const std::vector<RegionBoundary>& regions)
       : mesh_(mesh),
         constraints_(constraints),
         surfaces_(surfaces),
         options_(options),
-        num_cells_(mesh.num_hexes()) {}
+        num_cells_(mesh.num_hexes()) {
+    // Copies are kept for sharing only in the sheets where two regions lie on the same side.
+    std::map<std::pair<int32_t, int>, int> regions_on_side;
+    for (const RegionBoundary& r : regions)
+      for (int32_t sheet : sheets_of(r)) {
+        const auto side = std::make_pair(sheet, side_of(r, sheet));
+        if (++regions_on_side[side] == 2) shared_sides_.push_back(side);
+      }
+  }
 
   int64_t added() const { return mesh_.num_hexes() - num_cells_; }
 
   void pillow_region(RegionBoundary& region) {
-    std::vector<int32_t> sheets;
-    for (const BoundaryQuad& q : region.quads) sheets.push_back(sheet_of(q));
-    std::sort(sheets.begin(), sheets.end());
-    sheets.erase(std::unique(sheets.begin(), sheets.end()), sheets.end());
-    for (int32_t sheet : sheets) pillow_sheet(region, sheet);
+    for (int32_t sheet : sheets_of(region)) pillow_sheet(region, sheet);
   }
 
  private:
   int32_t sheet_of(const BoundaryQuad& q) const { return options_.sheet_of_patch[q.patch]; }
 
+  // The sheets of the region's faces, ascending.
+  std::vector<int32_t> sheets_of(const RegionBoundary& region) const {
+    std::vector<int32_t> sheets;
+    for (const BoundaryQuad& q : region.quads) sheets.push_back(sheet_of(q));
+    std::sort(sheets.begin(), sheets.end());
+    sheets.erase(std::unique(sheets.begin(), sheets.end()), sheets.end());
+    return sheets;
+  }
+
+  int side_of(const RegionBoundary& region, int32_t sheet) const {
+    return region.region & options_.side_bits_of_sheet[sheet];
+  }
+
+  // The node's copy in the sheet being pillowed: the one another region on the same side of
+  // the sheet made, or a new one.
   int32_t copy(int32_t node) {
-    if (copy_of_[node] < 0) {
-      copy_of_[node] = mesh_.add_node(mesh_.node(node));
-      NodeConstraint planes_only;
-      planes_only.planes = constraints_[node].planes;
-      constraints_.push_back(planes_only);
-      inward_.push_back(Vec3::Zero());
-      touched_.push_back(node);
+    if (copy_of_[node] >= 0) return copy_of_[node];
+    touched_.push_back(node);
+    if (sharing_) {
+      const uint64_t key = static_cast<uint64_t>(node) << 32 | static_cast<uint64_t>(side_key_);
+      const auto [it, added] = shared_copies_.try_emplace(key, mesh_.num_nodes());
+      if (!added) return copy_of_[node] = it->second;
     }
+    copy_of_[node] = mesh_.add_node(mesh_.node(node));
+    NodeConstraint planes_only;
+    planes_only.planes = constraints_[node].planes;
+    constraints_.push_back(planes_only);
+    inward_.push_back(Vec3::Zero());
     return copy_of_[node];
   }
 
@@ -80,6 +106,9 @@ class SheetInserter {
     const int32_t first_copy = mesh_.num_nodes(), first_sheet_hex = mesh_.num_hexes();
     copy_of_.resize(first_copy, -1);  // the nodes earlier sheets added have none yet
     inward_.clear();
+    const auto side = std::make_pair(sheet, side_of(region, sheet));
+    sharing_ = std::find(shared_sides_.begin(), shared_sides_.end(), side) != shared_sides_.end();
+    side_key_ = static_cast<uint32_t>(sheet) << 8 | static_cast<uint32_t>(side.second);
     auto in_sheet = [&](int32_t i) { return sheet_of(quads[i]) == sheet; };
     for (int32_t i = 0; i < num_quads; ++i) {
       if (!in_sheet(i)) continue;
@@ -90,7 +119,8 @@ class SheetInserter {
       int32_t copies[4];
       for (int v = 0; v < 4; ++v) {
         copies[v] = copy(q[v]);
-        inward_[copies[v] - first_copy] -= area;
+        // A shared copy stays where the region that made it put it.
+        if (copies[v] >= first_copy) inward_[copies[v] - first_copy] -= area;
       }
       mesh_.hex_verts.insert(mesh_.hex_verts.end(),
                              {copies[0], copies[1], copies[2], copies[3], q[0], q[1], q[2], q[3]});
@@ -159,6 +189,12 @@ class SheetInserter {
   std::vector<int32_t> copy_of_;  // per node before the sheet: its copy, or -1
   std::vector<Vec3> inward_;      // per copy: the area-weighted normal into the region
   std::vector<int32_t> touched_;  // the nodes copied: their copy_of_ is reset after the sheet
+  // The (sheet, side) pairs of more than one region, and the copies made in them, by node,
+  // sheet and side; whether the sheet being pillowed is one, and its key.
+  std::vector<std::pair<int32_t, int>> shared_sides_;
+  std::unordered_map<uint64_t, int32_t> shared_copies_;
+  bool sharing_ = false;
+  uint32_t side_key_ = 0;
 };
 
 }  // namespace
@@ -176,7 +212,7 @@ int64_t insert_buffer_layers(HexMesh& mesh, std::vector<NodeConstraint>& constra
   constraints.reserve(max_nodes);
   mesh.hex_verts.reserve(mesh.hex_verts.size() + 8 * faces);
   mesh.hex_region.reserve(mesh.hex_region.size() + faces);
-  SheetInserter inserter(mesh, constraints, surfaces, options);
+  SheetInserter inserter(mesh, constraints, surfaces, options, regions);
   for (RegionBoundary& r : regions) inserter.pillow_region(r);
   return inserter.added();
 }

@@ -35,12 +35,17 @@ struct BufferOptions {
   // Per patch, the sheet it is pillowed in: a region's faces are pillowed sheet by sheet, in
   // ascending order (all 0: one sheet per region).
   std::vector<int32_t> sheet_of_patch;
+  // Per sheet, the bits of the region codes that say on which side of its cutters a region
+  // lies. Regions on the same side of a sheet's cutters, on either side of another cutter,
+  // share the copies of the nodes on that cutter: the layer runs on across it, conformal.
+  std::vector<uint8_t> side_bits_of_sheet;
 };
 
 // Appends the buffer hexes after the mesh's hexes (the kept cells, hex_region = region) and
 // the copies of the nodes they move away from the surfaces; a copy keeps the box faces of its
 // node and lies on the surfaces of the region's faces in other sheets at its node (the other
-// cutter, where a sheet ends on it; projected there). Returns how many hexes it added.
+// cutter, where a sheet ends on it; projected there), and is shared by the regions on the
+// same side of the sheet (see side_bits_of_sheet). Returns how many hexes it added.
 int64_t insert_buffer_layers(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
                              std::vector<RegionBoundary> regions,
                              const std::vector<SurfaceQuery>& surfaces,

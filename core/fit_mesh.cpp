@@ -215,9 +215,8 @@ class Fitter {
   // be flat) share a sheet. Those with no clear crossing keep sheet 0, as a single cutter does.
   void assign_sheets(const std::vector<NodeConstraint>& constraints) {
     const int32_t num_cutters = static_cast<int32_t>(fields_.size());
-    std::vector<int32_t> side(num_cutters, -1), parent(num_cutters);
-    for (size_t f = 0; f < sides_.size(); ++f)
-      for (int32_t c : sides_[f].cutters) side[c] = static_cast<int32_t>(f);
+    const std::vector<int32_t> side = side_of_cutters();
+    std::vector<int32_t> parent(num_cutters);
     for (int32_t c = 0; c < num_cutters; ++c) parent[c] = c;
     std::vector<std::array<int32_t, 2>> crossings;
     for (int32_t n = 0; n < static_cast<int32_t>(constraints.size()); ++n) {
@@ -242,6 +241,25 @@ class Fitter {
       const int32_t root = find_root(parent, projection_.cutter_of(p));
       sheet_of_patch_[p] = crosses[root] ? 1 + root : 0;
     }
+  }
+
+  // Per cutter, its side field: the bit of the cell codes it sets (-1 for none).
+  std::vector<int32_t> side_of_cutters() const {
+    std::vector<int32_t> side(fields_.size(), -1);
+    for (size_t f = 0; f < sides_.size(); ++f)
+      for (int32_t c : sides_[f].cutters) side[c] = static_cast<int32_t>(f);
+    return side;
+  }
+
+  // Per sheet, the code bits of its cutters' sides (see BufferOptions::side_bits_of_sheet).
+  std::vector<uint8_t> side_bits_of_sheets() const {
+    const std::vector<int32_t> side = side_of_cutters();
+    std::vector<uint8_t> bits(fields_.size() + 1, 0);  // sheets are 0 and 1 + a cutter
+    for (int32_t p = 0; p < projection_.num_patches(); ++p) {
+      const int32_t f = side[projection_.cutter_of(p)];
+      if (f >= 0) bits[sheet_of_patch_[p]] |= static_cast<uint8_t>(1 << f);
+    }
+    return bits;
   }
 
   // Whether patches p and q cross at 15 degrees or more at the point of their curve nearest x.
@@ -459,7 +477,7 @@ class Fitter {
       regions.push_back(std::move(boundary));
     }
     BufferOptions buffer{options_.buffer_thickness * grid_.spacing().minCoeff(), grid_.box,
-                         sheet_of_patch_};
+                         sheet_of_patch_, side_bits_of_sheets()};
     out.buffer_hexes += hexcut::insert_buffer_layers(out.mesh, out.constraints, std::move(regions),
                                                      surfaces_, buffer);
   }

@@ -110,13 +110,13 @@ void check_duplicates(const HexMesh& mesh, CheckReport& r) {
 void check_faces(const HexMesh& mesh, const CheckOptions& options, CheckReport& r) {
   const bool per_region = options.per_region && r.regions > 1;
   Offenders overused, misoriented;
-  BoundaryQuads quads;  // of the whole mesh, unless per region
+  BoundaryQuads quads;  // of the whole mesh
   visit_faces(
       mesh, FaceScope::kWhole,
       [&](const QuadFace& f) {
         if (f.boundary()) {
           ++r.boundary_quads;
-          if (!per_region) quads.add(f);
+          quads.add(f);
         } else {
           ++r.interior_faces;
           if (!opposed(mesh, f)) misoriented.add_pair(f.hex[0], f.hex[1]);
@@ -134,7 +134,21 @@ void check_faces(const HexMesh& mesh, const CheckOptions& options, CheckReport& 
          "interior faces used with the same orientation by both hexes (ids: hex pairs)",
          std::move(misoriented));
 
-  if (per_region) quads = boundary_quads(mesh, FaceScope::kPerRegion);
+  if (per_region) {
+    // Regions that meet without sharing their faces (each with its own nodes there) can each
+    // have a closed boundary; where three or more meet along a line, their unshared faces
+    // leave the whole mesh's boundary non-manifold there. (Two regions apart along a whole
+    // interface leave two closed surfaces, which only the coincident nodes can tell.)
+    const QuadSurfaceDefects whole = quad_surface_defects(quads.nodes, {}, mesh.num_nodes());
+    Offenders apart;
+    for (const auto* edges : {&whole.open_edges, &whole.nonmanifold_edges})
+      for (const auto& e : *edges) apart.add_pair(e[0], e[1]);
+    report(r, "regions_not_conformal", Severity::kError,
+           "edges where regions meet without sharing their faces (open or in more than two "
+           "quads of the boundary of the whole mesh; ids: node pairs)",
+           std::move(apart));
+    quads = boundary_quads(mesh, FaceScope::kPerRegion);
+  }
   std::vector<int32_t> patch;
   if (per_region) {
     for (int32_t h : quads.hexes) patch.push_back(mesh.hex_region[h]);

@@ -11,7 +11,8 @@
 // With per_region, the boundary of each region is checked on its own (a face between two
 // regions is boundary of both), so a multi-material mesh is valid when each region is. Face
 // conformity and coincident nodes are always checked over the whole mesh: regions must share
-// their interface nodes.
+// their interface nodes; and the whole mesh's boundary must have no open or non-manifold edge
+// (regions_not_conformal: regions meeting along a line without sharing their faces there).
 #pragma once
 
 #include <cstdint>

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/buffer_layers.h"
+#include "core/grid.h"
 #include "core/mesh_check.h"
 #include "core/mesh_volume.h"
 #include "core/quality_metrics.h"
@@ -48,8 +49,9 @@ struct CubeCut {
   }
 
   int64_t insert(std::vector<int32_t> sheet_of_patch) {
+    // One region: no copies to share.
     const BufferOptions options{0.3, Box{Vec3::Constant(-1), Vec3::Constant(2)},
-                                std::move(sheet_of_patch)};
+                                std::move(sheet_of_patch), std::vector<uint8_t>(2, 0)};
     return insert_buffer_layers(mesh, constraints, regions, surfaces, options);
   }
 
@@ -114,4 +116,67 @@ TEST_CASE("buffer layers: one sheet for both planes splits the edge's right angl
   CHECK(mesh_volume(cube.mesh) == Approx(1));
   for (int32_t n = 8; n < cube.mesh.num_nodes(); ++n) CHECK_FALSE(cube.constraints[n].on_surface());
   for (int32_t node : {1, 2}) CHECK(cube.hexes_with(node) == 2);
+}
+
+TEST_CASE("buffer layers: regions on one side of a sheet share its copies across another") {
+  // Two cells either side of the plane x = 1 (patch 1) on the plane z = 0 (patch 0), the
+  // regions' codes with bit 1 for above z = 0 and bit 2 for beyond x = 1, a sheet per plane.
+  // Both regions lie above z = 0: their bottom sheets end on x = 1 in the same copies of the
+  // nodes of the edge where the planes meet, so the layer runs on across x = 1 and the
+  // regions share their faces there (copies of their own left a crack along the edge).
+  std::vector<TriSurface> planes{test::z_sheet(0, 4, 2), test::z_sheet(0, 4, 2)};
+  for (Vec3& p : planes[1].vertices) p = Vec3(1, p.y(), p.x());  // x = 1
+  const std::vector<SurfaceQuery> surfaces(planes.begin(), planes.end());
+  auto spec = grid_spec(Box{Vec3(0, 0, 0), Vec3(2, 1, 1)}, 2, 1, 1);
+  REQUIRE(spec.ok());
+  HexMesh mesh = make_grid_mesh(spec.value());
+  const int32_t grid_nodes = mesh.num_nodes();
+  std::vector<NodeConstraint> constraints(grid_nodes);
+  mesh.hex_region = {1, 3};
+  std::vector<RegionBoundary> regions;
+  for (int32_t h = 0; h < 2; ++h) {
+    RegionBoundary region{mesh.hex_region[h], {}};
+    for (int face = 0; face < 6; ++face) {
+      BoundaryQuad quad;
+      Vec3 centre = Vec3::Zero();
+      for (int v = 0; v < 4; ++v) {
+        quad.nodes[v] = mesh.hex(h)[kHexFaces[face][v]];
+        centre += mesh.node(quad.nodes[v]) / 4;
+      }
+      quad.patch = centre.z() == 0 ? 0 : centre.x() == 1 ? 1 : -1;
+      if (quad.patch < 0) continue;
+      for (int32_t n : quad.nodes) constraints[n].add_surface(quad.patch);
+      region.quads.push_back(quad);
+    }
+    regions.push_back(region);
+  }
+  const Box box{Vec3::Constant(-1), Vec3::Constant(3)};
+
+  // Told that the regions lie on different sides of both planes, each pillows with copies of
+  // its own: the check finds the crack.
+  HexMesh apart = mesh;
+  std::vector<NodeConstraint> apart_constraints = constraints;
+  insert_buffer_layers(apart, apart_constraints, regions, surfaces, {0.3, box, {1, 2}, {0, 3, 3}});
+  CHECK(check_mesh(apart).find("regions_not_conformal"));
+
+  // Each region: its bottom's hex, then its face on x = 1 and the bottom hex's side face there.
+  CHECK(insert_buffer_layers(mesh, constraints, regions, surfaces, {0.3, box, {1, 2}, {0, 1, 2}}) ==
+        6);
+  const CheckReport r = check_mesh(mesh);
+  INFO(format_check_report(r));
+  CHECK(r.valid());
+  CHECK(mesh_volume(mesh) == Approx(2));
+  // Copies: the first region's 4 bottom and 6 side ones; the second's 2 bottom ones beyond
+  // the edge (the two on it are the first region's) and its 6 side ones.
+  CHECK(mesh.num_nodes() == grid_nodes + 4 + 6 + 2 + 6);
+  CHECK(apart.num_nodes() == mesh.num_nodes() + 2);
+  for (int32_t n = 0; n < grid_nodes; ++n) {
+    if (constraints[n].num_surfaces < 2) continue;
+    // On the edge: in the two corner hexes, one on each side of x = 1.
+    CHECK(std::count(mesh.hex_verts.begin(), mesh.hex_verts.end(), n) == 2);
+  }
+  double worst = INFINITY;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+  CHECK(worst == Approx(1));
 }

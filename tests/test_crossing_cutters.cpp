@@ -8,6 +8,8 @@
 
 #include "core/cut.h"
 #include "core/cutter_io.h"
+#include "core/mesh_check.h"
+#include "core/mesh_topology.h"
 #include "core/mesh_volume.h"
 #include "segment_distance.h"
 #include "surface_builders.h"
@@ -186,18 +188,50 @@ TEST_CASE("crossing cutters: mesh edges follow the curve where the wavy sheet cr
   CHECK(farthest <= 0.1 * h);
 }
 
-TEST_CASE("crossing cutters: a part left poor with a sheet per cutter is meshed with one") {
-  // The wavy sheet through the two cylinders at 16 cells, both sides kept: with a sheet per
-  // cutter the hexes where the sheet crosses the cylinders' curve stay nearly flat with every
-  // sweep count (0.006); with one sheet per region, 0.33.
+TEST_CASE("crossing cutters: the regions share their faces where a sheet crosses a union") {
+  // The wavy sheet through the two cylinders at 16 cells, both sides kept: each region was
+  // pillowed with copies of its own, so the four regions met at the curves where the sheet
+  // crosses the cylinders without sharing their faces (each region valid on its own; the
+  // hexes there nearly flat, 0.006, and meshed again with one sheet per region, 0.33).
+  // Regions on one side of the sheet now share its copies on the cylinders, and those on one
+  // side of the cylinders theirs on the sheet: the mesh's boundary is the block's.
   Result<CutResult> result =
       cut(shared_models({"wavy_sheet.glb", "two_cylinders.glb"}), block_keeping_all(16));
   REQUIRE(result.ok());
   const CutResult& r = result.value();
+  INFO(format_check_report(r.check));
   CHECK(r.check.valid());
-  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.3);
+  CHECK(r.stats.meshings == 1);
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.5);
+  const BoundaryQuads boundary = boundary_quads(r.mesh);
+  int64_t off_block = 0;
+  for (int32_t q = 0; q < boundary.size(); ++q) {
+    const int32_t* quad = &boundary.nodes[4 * q];
+    bool on_a_face = false;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double side : {-0.5, 0.5})
+        on_a_face = on_a_face || std::all_of(quad, quad + 4, [&](int32_t n) {
+                      return r.mesh.node(n)[axis] == side;
+                    });
+    off_block += !on_a_face;
+  }
+  CHECK(off_block == 0);
+}
+
+TEST_CASE("crossing cutters: a part left invalid with a sheet per cutter is meshed with one") {
+  // The wavy sheet through the tilted torus at 20 cells, both sides kept: where the sheet
+  // grazes the tube its wedge is thinner than a cell, and a sheet per cutter leaves inverted
+  // hexes there; one sheet per region gives a valid mesh (0.207).
+  Result<CutResult> result =
+      cut(shared_models({"wavy_sheet.glb", "torus.glb"}), block_keeping_all(20));
+  REQUIRE(result.ok());
+  const CutResult& r = result.value();
+  CHECK(r.check.valid());
+  CHECK(r.quality[Metric::kScaledJacobian].min >= 0.2);
   CHECK(r.stats.meshings == 2);  // a sheet per cutter, then one sheet per region
-  REQUIRE(r.warnings.size() == 1);
-  CHECK(r.warnings[0].find("meshed again with one sheet per region") != std::string::npos);
-  CHECK(r.warnings[0].find(", kept") != std::string::npos);
+  const auto again = std::find_if(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("meshed again with one sheet per region") != std::string::npos;
+  });
+  REQUIRE(again != r.warnings.end());
+  CHECK(again->find(", kept") != std::string::npos);
 }

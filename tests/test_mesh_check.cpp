@@ -226,6 +226,44 @@ TEST_CASE("check: regions are checked one by one") {
   CHECK(r.regions == 2);
 }
 
+TEST_CASE("check: regions that meet at an edge without sharing their faces") {
+  // Four cells around the edge x = y = 1, a region each, sharing that edge's nodes only: each
+  // cell has its own copies (nudged towards its centre) of its other nodes on the faces
+  // towards its neighbours, as pillowing each region on its own left where cutters cross.
+  // Every region is a closed box; the mesh has a crack along each interface.
+  HexMesh mesh = grid(2, 2, 1);
+  mesh.hex_region = {0, 1, 2, 3};
+  const int32_t grid_nodes = mesh.num_nodes();
+  for (int32_t h = 0; h < 4; ++h) {
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < 8; ++k) centre += mesh.node(mesh.hex(h)[k]) / 8;
+    for (int k = 0; k < 8; ++k) {
+      int32_t& n = mesh.hex_verts[8 * h + k];
+      const Vec3 p = mesh.node(n);
+      if ((p.x() == 1) != (p.y() == 1)) n = mesh.add_node(p + 0.05 * (centre - p));
+    }
+  }
+  const CheckReport r = check_mesh(mesh);
+  INFO(format_check_report(r));
+  CHECK_FALSE(r.valid());
+  // The edge is in two unshared faces of each region.
+  const CheckFinding& f = finding(r, "regions_not_conformal");
+  CHECK(f.count == 1);
+  REQUIRE(f.ids.size() == 2);
+  for (int64_t id : f.ids) {
+    CHECK(id < grid_nodes);
+    CHECK(mesh.node(static_cast<int32_t>(id)).head<2>() == Eigen::Vector2d(1, 1));
+  }
+  // Each region on its own is valid (the grid nodes replaced by copies are unused).
+  for (const CheckFinding& other : r.findings)
+    CHECK((other.kind == "regions_not_conformal" || other.severity == Severity::kWarning));
+
+  // Sharing their faces, the same regions are valid.
+  HexMesh regions = grid(2, 2, 1);
+  regions.hex_region = {0, 1, 2, 3};
+  CHECK(check_mesh(regions).valid());
+}
+
 TEST_CASE("check: unused nodes are a warning only") {
   HexMesh mesh = grid(2, 2, 2);
   mesh.add_node(Vec3(10, 10, 10));
