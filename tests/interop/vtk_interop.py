@@ -8,8 +8,10 @@
 2. VTK's own writers (legacy ASCII/BINARY, XML ascii/binary/appended, UInt32/UInt64 headers)
    write the same mesh; `hexcut quality --json` reads each and reports the same figures.
    Compressed and base64-appended files are refused with a message.
+3. A cut with four regions meeting along a curve: VTK's outer surface of the whole mesh is
+   the block's, closed and manifold (the regions share their faces up to the curve).
 
-Usage: vtk_interop.py HEXCUT
+Usage: vtk_interop.py HEXCUT MODELS_DIR
 """
 import json
 import os
@@ -22,7 +24,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-HEXCUT = sys.argv[1]
+HEXCUT, MODELS = sys.argv[1], sys.argv[2]
 WORK = tempfile.mkdtemp(prefix="hexcut_interop_")
 failures = []
 
@@ -227,6 +229,32 @@ try:
     g = read_with_vtk(work("grid.vtu"))
     check(g.GetNumberOfCells() == 60 and g.GetNumberOfPoints() == 120, "grid.vtu: counts")
     check(np.allclose(g.GetBounds(), (-1, 1, -2, 2, -3, 3)), f"grid.vtu: bounds {g.GetBounds()}")
+
+    # A sheet through a solid, both sides kept (four regions meeting along their curve), as
+    # VTK sees it: the outer surface of the whole mesh (vtkGeometryFilter) is the block's
+    # alone, area 6, with no open or non-manifold edge (vtkFeatureEdges). Regions that met at
+    # the curve without sharing their faces there added those faces, and non-manifold edges.
+    hexcut("cut", os.path.join(MODELS, "wavy_sheet.glb"), os.path.join(MODELS, "cylinder.glb"),
+           "--box", "-0.5,-0.5,-0.5,0.5,0.5,0.5", "--cells", "16", "--keep", "all",
+           "-o", work("crossing.vtu"))
+    surface = vtk.vtkGeometryFilter()
+    surface.SetInputData(read_with_vtk(work("crossing.vtu")))
+    edges = vtk.vtkFeatureEdges()
+    edges.SetInputConnection(surface.GetOutputPort())
+    edges.FeatureEdgesOff()
+    edges.ManifoldEdgesOff()
+    edges.BoundaryEdgesOn()
+    edges.NonManifoldEdgesOn()
+    edges.Update()
+    check(edges.GetOutput().GetNumberOfCells() == 0,
+          f"crossing.vtu: {edges.GetOutput().GetNumberOfCells()} open or non-manifold edges on "
+          "the mesh's outer surface")
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputConnection(surface.GetOutputPort())
+    area = vtk.vtkMassProperties()
+    area.SetInputConnection(triangles.GetOutputPort())
+    area.Update()
+    check(close(area.GetSurfaceArea(), 6.0), f"crossing.vtu: outer surface area {area.GetSurfaceArea()}")
 
     # VTK's writers, read by hexcut.
     for path, code in vtk_writes(grid).items():
