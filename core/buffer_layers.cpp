@@ -48,13 +48,8 @@ class SheetInserter {
         surfaces_(surfaces),
         options_(options),
         num_cells_(mesh.num_hexes()) {
-    // Copies are kept for sharing only in the sheets where two regions lie on the same side.
-    std::map<std::pair<int32_t, int>, int> regions_on_side;
     for (const RegionBoundary& r : regions)
-      for (int32_t sheet : sheets_of(r)) {
-        const auto side = std::make_pair(sheet, side_of(r, sheet));
-        if (++regions_on_side[side] == 2) shared_sides_.push_back(side);
-      }
+      for (int32_t sheet : sheets_of(r)) ++regions_on_side_[{sheet, side_of(r, sheet)}];
   }
 
   int64_t added() const { return mesh_.num_hexes() - num_cells_; }
@@ -106,9 +101,10 @@ class SheetInserter {
     const int32_t first_copy = mesh_.num_nodes(), first_sheet_hex = mesh_.num_hexes();
     copy_of_.resize(first_copy, -1);  // the nodes earlier sheets added have none yet
     inward_.clear();
-    const auto side = std::make_pair(sheet, side_of(region, sheet));
-    sharing_ = std::find(shared_sides_.begin(), shared_sides_.end(), side) != shared_sides_.end();
-    side_key_ = static_cast<uint32_t>(sheet) << 8 | static_cast<uint32_t>(side.second);
+    // Copies are kept for sharing only where another region lies on the same side.
+    const int side = side_of(region, sheet);
+    sharing_ = regions_on_side_.at({sheet, side}) > 1;
+    side_key_ = static_cast<uint32_t>(sheet) << 8 | static_cast<uint32_t>(side);
     auto in_sheet = [&](int32_t i) { return sheet_of(quads[i]) == sheet; };
     for (int32_t i = 0; i < num_quads; ++i) {
       if (!in_sheet(i)) continue;
@@ -189,9 +185,9 @@ class SheetInserter {
   std::vector<int32_t> copy_of_;  // per node before the sheet: its copy, or -1
   std::vector<Vec3> inward_;      // per copy: the area-weighted normal into the region
   std::vector<int32_t> touched_;  // the nodes copied: their copy_of_ is reset after the sheet
-  // The (sheet, side) pairs of more than one region, and the copies made in them, by node,
-  // sheet and side; whether the sheet being pillowed is one, and its key.
-  std::vector<std::pair<int32_t, int>> shared_sides_;
+  // How many regions have faces in each (sheet, side), and the copies made where more than
+  // one do, by node, sheet and side; whether the sheet being pillowed is such, and its key.
+  std::map<std::pair<int32_t, int>, int> regions_on_side_;
   std::unordered_map<uint64_t, int32_t> shared_copies_;
   bool sharing_ = false;
   uint32_t side_key_ = 0;
