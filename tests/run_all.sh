@@ -31,7 +31,7 @@ browser_tests() {
 }
 
 # The Catch2 suite under ASan + UBSan, in build-asan (in two halves, each bounded by
-# SANITIZE_TIMEOUT, 900 s).
+# SANITIZE_TIMEOUT, 1500 s).
 sanitizer_tests() {
   echo "run_all: step sanitizers: Catch2 suite under ASan + UBSan"
   bash tests/run_sanitizers.sh

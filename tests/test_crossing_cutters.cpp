@@ -218,7 +218,8 @@ TEST_CASE("crossing cutters: the regions share their faces where a sheet crosses
   CHECK(off_block == 0);
 }
 
-TEST_CASE("crossing cutters: a part left invalid with a sheet per cutter is meshed with one") {
+TEST_CASE("crossing cutters: a part left invalid with a sheet per cutter is meshed with one",
+          "[slow]") {
   // The wavy sheet through the tilted torus at 20 cells, both sides kept: where the sheet
   // grazes the tube its wedge is thinner than a cell, and a sheet per cutter leaves inverted
   // hexes there; one sheet per region gives a valid mesh (0.207).
