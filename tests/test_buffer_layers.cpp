@@ -14,6 +14,19 @@ using Approx = Catch::Detail::Approx;
 
 namespace {
 
+// How many hexes use the node.
+int hexes_with(const HexMesh& mesh, int32_t node) {
+  const auto& v = mesh.hex_verts;
+  return static_cast<int>(std::count(v.begin(), v.end(), node));
+}
+
+double min_scaled_jacobian(const HexMesh& mesh) {
+  double worst = INFINITY;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
+  return worst;
+}
+
 // The unit cube [0, 1]^3 as one hex, its bottom face on the plane z = 0 (patch 0) and its
 // face x = 1 on the plane x = 1 (patch 1); the two nodes of the edge where they meet are on
 // both. The box leaves every node off its faces.
@@ -54,18 +67,6 @@ struct CubeCut {
                                 std::move(sheet_of_patch), std::vector<uint8_t>(2, 0)};
     return insert_buffer_layers(mesh, constraints, regions, surfaces, options);
   }
-
-  int hexes_with(int32_t node) const {
-    const auto& v = mesh.hex_verts;
-    return static_cast<int>(std::count(v.begin(), v.end(), node));
-  }
-
-  double min_scaled_jacobian() const {
-    double worst = INFINITY;
-    for (int32_t h = 0; h < mesh.num_hexes(); ++h)
-      worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
-    return worst;
-  }
 };
 
 }  // namespace
@@ -80,11 +81,11 @@ TEST_CASE("buffer layers: a sheet per plane turns the edge where they meet in on
   CHECK(check_mesh(cube.mesh).valid());
   // Four boxes: [0, 0.7] x [0, 1] x [0.3, 1] (the cell), its buffer below, the buffer beside
   // it and the corner hex [0.7, 1] x [0, 1] x [0, 0.3].
-  CHECK(cube.min_scaled_jacobian() == Approx(1));
+  CHECK(min_scaled_jacobian(cube.mesh) == Approx(1));
   CHECK(mesh_volume(cube.mesh) == Approx(1));
   // The edge's nodes stay on both planes, in the corner hex alone.
   for (int32_t node : {1, 2}) {
-    CHECK(cube.hexes_with(node) == 1);
+    CHECK(hexes_with(cube.mesh, node) == 1);
     CHECK(cube.constraints[node].num_surfaces == 2);
   }
   // The copies along the edge: on the other plane, as each sheet ends on it.
@@ -112,10 +113,10 @@ TEST_CASE("buffer layers: one sheet for both planes splits the edge's right angl
   CHECK(cube.mesh.num_nodes() == 8 + 6);
   CHECK(check_mesh(cube.mesh).valid());
   // The edge's copies move 0.3 along the diagonal: the buffer hexes there take 45 degrees each.
-  CHECK(cube.min_scaled_jacobian() < 0.8);
+  CHECK(min_scaled_jacobian(cube.mesh) < 0.8);
   CHECK(mesh_volume(cube.mesh) == Approx(1));
   for (int32_t n = 8; n < cube.mesh.num_nodes(); ++n) CHECK_FALSE(cube.constraints[n].on_surface());
-  for (int32_t node : {1, 2}) CHECK(cube.hexes_with(node) == 2);
+  for (int32_t node : {1, 2}) CHECK(hexes_with(cube.mesh, node) == 2);
 }
 
 TEST_CASE("buffer layers: regions on one side of a sheet share its copies across another") {
@@ -173,10 +174,7 @@ TEST_CASE("buffer layers: regions on one side of a sheet share its copies across
   for (int32_t n = 0; n < grid_nodes; ++n) {
     if (constraints[n].num_surfaces < 2) continue;
     // On the edge: in the two corner hexes, one on each side of x = 1.
-    CHECK(std::count(mesh.hex_verts.begin(), mesh.hex_verts.end(), n) == 2);
+    CHECK(hexes_with(mesh, n) == 2);
   }
-  double worst = INFINITY;
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
-    worst = std::min(worst, hex_scaled_jacobian(mesh.corners(h)));
-  CHECK(worst == Approx(1));
+  CHECK(min_scaled_jacobian(mesh) == Approx(1));
 }

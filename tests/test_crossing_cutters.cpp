@@ -11,6 +11,7 @@
 #include "core/mesh_check.h"
 #include "core/mesh_topology.h"
 #include "core/mesh_volume.h"
+#include "core/node_constraint.h"
 #include "segment_distance.h"
 #include "surface_builders.h"
 
@@ -195,8 +196,8 @@ TEST_CASE("crossing cutters: the regions share their faces where a sheet crosses
   // hexes there nearly flat, 0.006, and meshed again with one sheet per region, 0.33).
   // Regions on one side of the sheet now share its copies on the cylinders, and those on one
   // side of the cylinders theirs on the sheet: the mesh's boundary is the block's.
-  Result<CutResult> result =
-      cut(shared_models({"wavy_sheet.glb", "two_cylinders.glb"}), block_keeping_all(16));
+  const CutOptions options = block_keeping_all(16);
+  Result<CutResult> result = cut(shared_models({"wavy_sheet.glb", "two_cylinders.glb"}), options);
   REQUIRE(result.ok());
   const CutResult& r = result.value();
   INFO(format_check_report(r.check));
@@ -206,14 +207,10 @@ TEST_CASE("crossing cutters: the regions share their faces where a sheet crosses
   const BoundaryQuads boundary = boundary_quads(r.mesh);
   int64_t off_block = 0;
   for (int32_t q = 0; q < boundary.size(); ++q) {
-    const int32_t* quad = &boundary.nodes[4 * q];
-    bool on_a_face = false;
-    for (int axis = 0; axis < 3; ++axis)
-      for (double side : {-0.5, 0.5})
-        on_a_face = on_a_face || std::all_of(quad, quad + 4, [&](int32_t n) {
-                      return r.mesh.node(n)[axis] == side;
-                    });
-    off_block += !on_a_face;
+    uint8_t common_faces = 0xff;  // of the block, under all four nodes
+    for (int v = 0; v < 4; ++v)
+      common_faces &= box_planes_of(r.mesh.node(boundary.nodes[4 * q + v]), *options.box);
+    off_block += common_faces == 0;
   }
   CHECK(off_block == 0);
 }
