@@ -171,7 +171,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (cancelled) return Status::error("cancelled");
   if (Status s = check_cutters_change_cells(pieces, grid, fields, result.warnings); !s) return s;
   warn_touching_closed_cutters(pieces, grid, fields, result.warnings);
-  warn_closed_cutters_touching_box(pieces, grid, fields, result.warnings);
+  warn_cutters_touching_box(pieces, grid, fields, result.warnings);
   clock.end("classify");
 
   const ProjectionSurfaces projection(cutters, options.crease_degrees);

@@ -257,8 +257,9 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
 
 namespace {
 
-// How a closed piece meets the grid nodes of a box face or edge: whether it holds one of them,
-// and else the one outside it nearest it within the reach asked for (or -1).
+// How a piece meets the grid nodes of a box face or edge: whether it crosses them (a closed
+// piece holds one; an open one has some on each side), and else the one nearest it within the
+// reach asked for (or -1).
 struct BoxPartContact {
   bool crossed = false;
   int32_t near_node = -1;
@@ -266,7 +267,7 @@ struct BoxPartContact {
 
 // For the nodes whose index along each axis with fixed[axis] >= 0 is that one (a face has one
 // axis fixed, an edge two).
-BoxPartContact box_part_contact(const GridSpec& grid, const std::vector<double>& sdf,
+BoxPartContact box_part_contact(const GridSpec& grid, const std::vector<double>& sdf, bool closed,
                                 const std::array<int32_t, 3>& fixed, double reach) {
   const int32_t count[3] = {grid.nx + 1, grid.ny + 1, grid.nz + 1};
   int32_t first[3], last[3];
@@ -274,15 +275,19 @@ BoxPartContact box_part_contact(const GridSpec& grid, const std::vector<double>&
     first[a] = fixed[a] >= 0 ? fixed[a] : 0;
     last[a] = fixed[a] >= 0 ? fixed[a] : count[a] - 1;
   }
+  // Distances are taken on the side of the first node: outside a closed piece, either side of
+  // an open one.
+  const double side = !closed && sdf[grid.node_id(first[0], first[1], first[2])] < 0 ? -1.0 : 1.0;
   BoxPartContact contact;
   double gap = reach;
   for (int32_t k = first[2]; k <= last[2]; ++k)
     for (int32_t j = first[1]; j <= last[1]; ++j)
       for (int32_t i = first[0]; i <= last[0]; ++i) {
         const int32_t node = grid.node_id(i, j, k);
-        if (sdf[node] < 0) return {true, -1};
-        if (sdf[node] < gap) {
-          gap = sdf[node];
+        const double distance = side * sdf[node];
+        if (distance < 0) return {true, -1};
+        if (distance < gap) {
+          gap = distance;
           contact.near_node = node;
         }
       }
@@ -291,17 +296,18 @@ BoxPartContact box_part_contact(const GridSpec& grid, const std::vector<double>&
 
 }  // namespace
 
-void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
-                                      const std::vector<GridField>& fields,
-                                      std::vector<std::string>& warnings) {
+void warn_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
+                               const std::vector<GridField>& fields,
+                               std::vector<std::string>& warnings) {
   const double near = 0.5 * grid.spacing().minCoeff();
   const int32_t last[3] = {grid.nx, grid.ny, grid.nz};
   const std::string axis_name[3] = {"x", "y", "z"}, side_name[2] = {"0", "1"};
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
-    if (!cutters.pieces[p].closed) continue;
+    const bool closed = cutters.pieces[p].closed;
     const std::vector<double>& sdf = fields[p].sdf;
-    // Holding no node, it touches the block from outside, if at all (and changes no cell).
-    if (std::none_of(sdf.begin(), sdf.end(), [](double d) { return d < 0; })) continue;
+    // Holding no node, a closed piece touches the block from outside, if at all (and changes
+    // no cell); an open one reaches across the block (check_open_cutters_span_box).
+    if (closed && std::none_of(sdf.begin(), sdf.end(), [](double d) { return d < 0; })) continue;
     std::string places;
     auto add_place = [&](const std::string& what, int32_t node) {
       const auto [i, j, k] = grid.node_ijk(node);
@@ -314,7 +320,7 @@ void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpe
       for (int side = 0; side < 2; ++side) {
         std::array<int32_t, 3> fixed = {-1, -1, -1};
         fixed[axis] = side ? last[axis] : 0;
-        const BoxPartContact c = box_part_contact(grid, sdf, fixed, near);
+        const BoxPartContact c = box_part_contact(grid, sdf, closed, fixed, near);
         crossed[axis][side] = c.crossed;
         if (c.near_node >= 0) add_place("face " + axis_name[axis] + side_name[side], c.near_node);
       }
@@ -328,7 +334,7 @@ void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpe
             std::array<int32_t, 3> fixed = {-1, -1, -1};
             fixed[a] = side_a ? last[a] : 0;
             fixed[b] = side_b ? last[b] : 0;
-            const BoxPartContact c = box_part_contact(grid, sdf, fixed, near);
+            const BoxPartContact c = box_part_contact(grid, sdf, closed, fixed, near);
             if (c.near_node >= 0)
               add_place(
                   "edge " + axis_name[a] + side_name[side_a] + axis_name[b] + side_name[side_b],

@@ -56,13 +56,15 @@ void warn_touching_closed_cutters(const CutterPieces& cutters, const GridSpec& g
                                   const std::vector<GridField>& fields,
                                   std::vector<std::string>& warnings);
 
-// The same for a closed piece and the box: a face with a node within half a cell outside the
-// piece and none inside it, or such an edge between two faces the piece crosses (passing by
-// the edge). A warning per piece, naming each such face (x0 for the face of least x, ..., z1)
-// or edge (x0y1 between the faces x0 and y1) and its node nearest the piece.
-void warn_closed_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
-                                      const std::vector<GridField>& fields,
-                                      std::vector<std::string>& warnings);
+// The same for a piece and the box: a face that the piece does not cross (no node inside a
+// closed piece; all on one side of an open one) with a node within half a cell of it, or such
+// an edge between two faces the piece crosses (passing by the edge). An open sheet that bulges
+// towards a face it does not reach pinches the block as a closed piece does (a sheet 0.1 cells
+// below a face: INVALID). A warning per piece, naming each such face (x0 for the face of least
+// x, ..., z1) or edge (x0y1 between the faces x0 and y1) and its node nearest the piece.
+void warn_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid,
+                               const std::vector<GridField>& fields,
+                               std::vector<std::string>& warnings);
 
 // A closed piece that intersects itself is an error when `keep` needs its inside (inside or
 // outside), a warning for keep all; an open piece that does is a warning. Messages name the

@@ -315,6 +315,28 @@ TEST_CASE("hostile cut: a closed cutter that touches a box face from inside is n
   }
 }
 
+TEST_CASE("hostile cut: an open sheet that bulges towards a box face it does not cross is named") {
+  CutOptions o = small(20);
+  o.box = Box{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+  o.keep = Keep::kAll;
+  // A ridge along y, its crest at x = 0 a fifth of a cell from the face z = +-0.5, then 1.2
+  // cells from it; normals up, so the face z0 lies behind it.
+  for (const double crest : {0.49, 0.44})
+    for (const double up : {1.0, -1.0}) {
+      TriSurface s = z_sheet(0, 0.6, 2);
+      for (Vec3& v : s.vertices) v.z() = up * (crest - 0.3 * std::abs(v.x()));
+      s.name = "s";
+      Result<CutResult> r = cut({s}, o);
+      REQUIRE(r.ok());
+      INFO(crest << " " << up);
+      CHECK(any_has(r->warnings, std::string("cutter 's' comes within half a cell of the box "
+                                             "without crossing it (touching it, or apart by "
+                                             "less than the cells resolve) at face z") +
+                                     (up > 0 ? "1" : "0") + " near (0, ") == (crest == 0.49));
+      CHECK(r->warnings.size() == (crest == 0.49 ? 1 : 0));
+    }
+}
+
 TEST_CASE("hostile cut: a closed cutter touching several box faces is named once, with each") {
   // The sphere of radius 0.35 in the box of half-width 0.35 touches all six faces.
   CutOptions o = small(14);
