@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <utility>
 
 #include "core/grid.h"
 #include "core/parallel.h"
+#include "core/point_text.h"
 #include "core/self_intersection.h"
 #include "core/surface_query.h"
 #include "core/tri_surface_components.h"
@@ -16,16 +16,6 @@
 
 namespace hexcut {
 namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
-std::string point_text(const Vec3& p) {
-  return "(" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + ")";
-}
 
 bool surface_meets_box(const TriSurface& s, const Box& box) {
   for (const auto& t : s.triangles) {
@@ -93,7 +83,7 @@ Status check_cut_options(const CutOptions& options) {
   const double limit = options.memory_limit_bytes;
   if (!(limit > 0) || !std::isfinite(limit))
     return Status::error("memory_limit_bytes: must be a positive, finite number of bytes (got " +
-                         number(limit) + ")");
+                         number_text(limit) + ")");
   if (options.smooth_iterations < 0)
     return Status::error("smooth_iterations: must not be negative (got " +
                          std::to_string(options.smooth_iterations) + ")");
@@ -102,7 +92,7 @@ Status check_cut_options(const CutOptions& options) {
                          std::to_string(options.threads) + ")");
   if (!(options.crease_degrees > 0 && options.crease_degrees <= 180))
     return Status::error("crease_degrees: expected degrees in (0, 180] (got " +
-                         number(options.crease_degrees) + ")");
+                         number_text(options.crease_degrees) + ")");
   return Status();
 }
 
@@ -169,31 +159,36 @@ Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& 
   return Status();
 }
 
-Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
-                                  const std::vector<GridField>& fields,
-                                  std::vector<std::string>& warnings) {
-  std::vector<uint8_t> meets(cutters.inputs.size(), 0), changes(cutters.inputs.size(), 0);
+std::vector<uint8_t> pieces_changing_cells(const CutterPieces& cutters, const GridSpec& grid,
+                                           const std::vector<GridField>& fields) {
+  std::vector<uint8_t> changes(cutters.pieces.size(), 0);
+  const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
     if (!surface_meets_box(cutters.pieces[p], grid.box)) continue;
-    meets[cutters.source[p]] = 1;
-    if (changes[cutters.source[p]]) continue;
-    // The cell labels' rule: a cell is inside (behind) where the trilinear value at its centre
-    // is negative. A closed piece changes a cell it holds; a sheet, the cells behind it when
-    // some are in front.
     bool inside = false, outside = false;
-    const std::array<int32_t, 8> corner_offset = grid.cell_corner_offsets();
     for (int32_t k = 0; k < grid.nz && !(inside && outside); ++k)
       for (int32_t j = 0; j < grid.ny; ++j)
         for (int32_t i = 0; i < grid.nx; ++i) {
           const bool holds = cell_centre_value(fields[p], grid.node_id(i, j, k), corner_offset) < 0;
           (holds ? inside : outside) = true;
         }
-    if (inside && (outside || cutters.pieces[p].closed)) changes[cutters.source[p]] = 1;
+    changes[p] = inside && (outside || cutters.pieces[p].closed);
+  }
+  return changes;
+}
+
+Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
+                                  const std::vector<uint8_t>& piece_changes,
+                                  std::vector<std::string>& warnings) {
+  std::vector<uint8_t> meets(cutters.inputs.size(), 0), changes(cutters.inputs.size(), 0);
+  for (size_t p = 0; p < cutters.pieces.size(); ++p) {
+    if (surface_meets_box(cutters.pieces[p], grid.box)) meets[cutters.source[p]] = 1;
+    if (piece_changes[p]) changes[cutters.source[p]] = 1;
   }
   const std::string why =
       " changes no cell at this resolution (no cell is mostly on its inner side: where it meets "
       "the box it is too small or thin for cells of " +
-      number(grid.spacing().maxCoeff()) + ", or only touches the box); use more cells";
+      number_text(grid.spacing().maxCoeff()) + ", or only touches the box); use more cells";
   std::vector<std::string> unchanged;
   for (size_t i = 0; i < cutters.inputs.size(); ++i)
     if (meets[i] && !changes[i])

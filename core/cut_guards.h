@@ -41,11 +41,17 @@ Status check_cutters_meet_box(const CutterPieces& cutters, const Box& box,
 Status check_open_cutters_span_box(const CutterPieces& cutters, const GridSpec& grid,
                                    bool default_box);
 
-// After classification, a cutter that meets the box but leaves every cell on one side of it
-// (too small or thin for the cells, or only touching the box) changes nothing: an error when
-// no cutter changes any cell (the block would come back as if cut), else a warning for each.
+// After classification, per piece: whether it changes a cell, by the cell labels' rule (a
+// cell is behind it where the trilinear value at its centre is negative): a closed piece
+// changes a cell it holds; a sheet, the cells behind it when some are in front.
+std::vector<uint8_t> pieces_changing_cells(const CutterPieces& cutters, const GridSpec& grid,
+                                           const std::vector<GridField>& fields);
+
+// A cutter that meets the box but none of whose pieces changes a cell (too small or thin for
+// the cells, or only touching the box) changes nothing: an error when no cutter changes any
+// cell (the block would come back as if cut), else a warning for each.
 Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& grid,
-                                  const std::vector<GridField>& fields,
+                                  const std::vector<uint8_t>& piece_changes,
                                   std::vector<std::string>& warnings);
 
 // Closed pieces of the union that come within half a cell of each other at a grid node, with no

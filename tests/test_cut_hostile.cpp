@@ -1,5 +1,6 @@
 // Hostile options and cutters for the cutting pipeline: each is a clear error, or a warning
 // where the cut can still be honest.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -35,10 +36,19 @@ void check_refused(const std::vector<TriSurface>& cutters, const CutOptions& opt
   CHECK(r.message().find(part) != std::string::npos);
 }
 
+int64_t count_has(const std::vector<std::string>& lines, const std::string& part) {
+  return std::count_if(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(part) != std::string::npos; });
+}
+
 bool any_has(const std::vector<std::string>& lines, const std::string& part) {
-  for (const std::string& l : lines)
-    if (l.find(part) != std::string::npos) return true;
-  return false;
+  return count_has(lines, part) > 0;
+}
+
+// The warnings that name a pinch (unsmoothed, the hexes near the surfaces are poor, and the
+// shallow contacts near them are named too).
+int64_t pinches(const std::vector<std::string>& warnings) {
+  return count_has(warnings, "within half a cell");
 }
 
 }  // namespace
@@ -311,7 +321,7 @@ TEST_CASE("hostile cut: a closed cutter that touches a box face from inside is n
                   "cutter 's' comes within half a cell of the box without crossing it (touching "
                   "it, or apart by less than the cells resolve) at face z1 near (0, 0, 0.5): "
                   "the block is pinched there") == (top == 0.5));
-    CHECK(r->warnings.size() == (top == 0.5 ? 1 : 0));
+    CHECK(pinches(r->warnings) == (top == 0.5 ? 1 : 0));
   }
 }
 
@@ -333,7 +343,7 @@ TEST_CASE("hostile cut: an open sheet that bulges towards a box face it does not
                                              "without crossing it (touching it, or apart by "
                                              "less than the cells resolve) at face z") +
                                      (up > 0 ? "1" : "0") + " near (0, ") == (crest == 0.49));
-      CHECK(r->warnings.size() == (crest == 0.49 ? 1 : 0));
+      CHECK(pinches(r->warnings) == (crest == 0.49 ? 1 : 0));
     }
 }
 
@@ -365,7 +375,7 @@ TEST_CASE("hostile cut: a closed cutter that passes by a box edge, crossing its 
   s.name = "s";
   Result<CutResult> r = cut({s}, o);
   REQUIRE(r.ok());
-  REQUIRE(r->warnings.size() == 1);
+  REQUIRE(pinches(r->warnings) == 1);
   INFO(r->warnings[0]);
   CHECK(r->warnings[0].find("cutter 's' comes within half a cell of the box without crossing it "
                             "(touching it, or apart by less than the cells resolve) at edge x0y0 "

@@ -1,0 +1,132 @@
+// Cutters that meet each other or the box at a shallow angle, and the poor hexes near them.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/cut.h"
+#include "core/grid.h"
+#include "core/grid_field.h"
+#include "core/shallow_contacts.h"
+#include "core/surface_query.h"
+#include "surface_builders.h"
+
+using namespace hexcut;
+using Approx = Catch::Detail::Approx;
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+const Box kBlock{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
+
+// The contacts of `surfaces` (each its own piece) in the block at `cells`.
+std::vector<ShallowContact> contacts_of(const std::vector<TriSurface>& surfaces, int64_t cells) {
+  const GridSpec grid = grid_spec_from_cells(kBlock, cells).value();
+  std::vector<SurfaceQuery> queries;
+  std::vector<GridField> fields;
+  std::vector<int32_t> source;
+  for (const TriSurface& s : surfaces) queries.emplace_back(s);
+  for (const SurfaceQuery& q : queries) {
+    fields.push_back(compute_grid_field(grid, q, 1.05 * grid.spacing().norm()));
+    source.push_back(static_cast<int32_t>(source.size()));
+  }
+  const CutterPieces pieces{surfaces, surfaces, source};
+  return find_shallow_contacts(pieces, pieces_changing_cells(pieces, grid, fields), grid, fields,
+                               queries);
+}
+
+// The sheet z = slope x + height over [-0.8, 0.8]^2, normal up.
+TriSurface sloped_sheet(const std::string& name, double slope, double height) {
+  TriSurface s = test::z_sheet(height, 0.8, 8);
+  for (Vec3& p : s.vertices) p.z() += slope * p.x();
+  s.name = name;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("shallow contacts: two sheets crossing at 10 degrees, not at 60") {
+  for (const double degrees : {10.0, 60.0}) {
+    INFO(degrees);
+    const std::vector<ShallowContact> contacts = contacts_of(
+        {sloped_sheet("a", 0, 0.01), sloped_sheet("b", std::tan(degrees * kPi / 180), 0.01)}, 20);
+    if (degrees == 60) {
+      CHECK(contacts.empty());
+      continue;
+    }
+    // The sheets cross the faces x0, x1 at 80 degrees or more, y0 and y1 at 90.
+    REQUIRE(contacts.size() == 1);
+    CHECK(contacts[0].between == "cutters 'a' and 'b'");
+    CHECK(contacts[0].degrees == Approx(10).margin(1e-6));
+    CHECK_FALSE(contacts[0].nodes.empty());
+  }
+}
+
+TEST_CASE("shallow contacts: the wedge outside two spheres that barely overlap") {
+  // Radius 0.3, centres 0.59 apart: along the circle where they cross, the outward normals
+  // are 158.9 degrees apart, so the part outside both narrows to 21.1 degrees there (less
+  // towards the gap beside it); centres 0.3 apart cross at 120 degrees.
+  for (const double apart : {0.59, 0.3}) {
+    INFO(apart);
+    const std::vector<ShallowContact> contacts =
+        contacts_of({test::icosphere(Vec3(-apart / 2, 0, 0), 0.3, 4),
+                     test::icosphere(Vec3(apart / 2, 0, 0), 0.3, 4)},
+                    24);
+    if (apart == 0.3) {
+      CHECK(contacts.empty());
+      continue;
+    }
+    REQUIRE(contacts.size() == 1);
+    CHECK(contacts[0].between.find("cutters '") == 0);
+    CHECK(contacts[0].degrees < 21.1);
+  }
+}
+
+TEST_CASE("shallow contacts: a sheet leaving the block through a face at 10 degrees") {
+  // z = 0.45 + tan(10) x reaches the face z = 0.5 at x = 0.284 and leaves the block there.
+  const std::vector<ShallowContact> contacts =
+      contacts_of({sloped_sheet("s", std::tan(10 * kPi / 180), 0.45)}, 20);
+  REQUIRE(contacts.size() == 1);
+  CHECK(contacts[0].between == "cutter 's' and the box face z1");
+  CHECK(contacts[0].degrees == Approx(10).margin(1e-6));
+}
+
+TEST_CASE("shallow contacts: the poor hexes of a cut are counted where the sheets meet") {
+  CutOptions options;
+  options.box = kBlock;
+  options.cells = 16;
+  options.keep = Keep::kAll;
+  options.smooth_iterations = 0;  // smoothed, the cut at 10 degrees is meshed three times (12 s)
+  for (const double degrees : {10.0, 60.0}) {
+    INFO(degrees);
+    Result<CutResult> r =
+        cut({sloped_sheet("a", 0, 0.01), sloped_sheet("b", std::tan(degrees * kPi / 180), 0.01)},
+            options);
+    REQUIRE(r.ok());
+    int64_t invalid = 0;
+    for (const CellField& f : r->cell_fields)
+      if (f.name == "invalid")
+        for (double v : f.values) invalid += v != 0;
+    std::string named;
+    for (const std::string& w : r->warnings)
+      if (w.find("meet at a shallow angle") != std::string::npos) named = w;
+    if (degrees == 60) {
+      CHECK(named.empty());
+      continue;
+    }
+    INFO(named);
+    // Unsmoothed, the block's other hexes are cubes: most of the 192 invalid hexes lie along
+    // the line where the sheets cross (176 within two cells of a node near both sheets; the
+    // others farther out in the wedge, 5.7 cells wide where the sheets are a cell apart).
+    REQUIRE(invalid > 0);
+    const std::string tail = " of the " + std::to_string(invalid) +
+                             " invalid hexes lie within 2 cells of where cutters 'a' and 'b' "
+                             "meet at a shallow angle: the part between them narrows to a wedge "
+                             "of 10.0 degrees near (";
+    const size_t at = named.find(tail);
+    REQUIRE(at != std::string::npos);
+    const int64_t near = std::stoll(named.substr(0, at));
+    CHECK(near > invalid * 0.9);
+    CHECK(near <= invalid);
+  }
+}
