@@ -111,6 +111,15 @@ parityTests(['wavy_sheet.glb', 'sphere.glb'], { box: BLOCK, cells: 20, keep: 'al
   assert.ok(r.stats.metrics.scaled_jacobian.min >= 0.6, `min ${r.stats.metrics.scaled_jacobian.min}`);
 });
 
+// The wavy sheet 0.11 cells below the box's top face (README: pinch warnings), unsmoothed: the
+// pinch and the shallow contact near the invalid hexes are named, as natively.
+parityTests(['wavy_sheet.glb'], { box: [-0.652, -0.299, -0.399, 0.718, 0.266, 0.104], cells: 39, keep: 'all', smooth: 0 }, (r) => {
+  assert.equal(r.check.valid, false);
+  const warnings = r.report.warnings.join('\n');
+  assert.match(warnings, /cutter 'wavy_sheet' comes within half a cell of the box without crossing it .* at face z1 near/);
+  assert.match(warnings, /\d+ of the \d+ invalid hexes lie within 2 cells of where cutter 'wavy_sheet' and the box face z1 meet at a shallow angle/);
+});
+
 // A hollow sphere: a part and its cavity (examples/models/hollow_sphere.glb).
 parityTests([join(repo, 'examples/models/hollow_sphere.glb')], { cells: 16, keep: 'inside' }, (r) => {
   assert.equal(r.check.valid, true);

@@ -251,6 +251,29 @@ test('a sheet and a solid uploaded together cut into four regions, as natively',
   assert.deepEqual(await pageStats(), native.quality);
 });
 
+test('an invalid cut is shown as invalid, with the warnings naming the pinch and the shallow contact', async () => {
+  // The wavy sheet 0.11 cells below the box's top face, unsmoothed (wasm/test/cut.test.mjs),
+  // alone: the files of the test before are removed.
+  const listed = page.locator('#cutter-list li');
+  while ((await listed.count()) > 0) await listed.first().getByRole('button', { name: 'Remove' }).click();
+  await page.getByTestId('cutter-input').setInputFiles(join(MODELS_DIR, 'wavy_sheet.glb'));
+  await page.locator('#cutter-list li', { hasText: 'wavy_sheet.glb' }).waitFor();
+  await page.locator('input[name="box-mode"][value="custom"] + span').click();
+  await page.locator('#box').fill('-0.652 -0.299 -0.399 0.718 0.266 0.104');
+  await page.locator('input[name="keep"][value="all"] + span').click();
+  await page.locator('#cells').fill('39');
+  await page.locator('#smooth').fill('0');
+  await runAndWait();
+  const inputs = await page.evaluate(() => window.hexcutApp.state.inputs);
+  const native = nativeCut([join(MODELS_DIR, 'wavy_sheet.glb')], inputs);
+  assert.equal(native.check.valid, false);
+  assert.deepEqual(await pageStats(), native.quality);
+  const text = await page.getByTestId('stats').textContent();
+  assert.match(text, /Invalid mesh: /);
+  assert.match(text, /cutter 'wavy_sheet' comes within half a cell of the box without crossing it/);
+  assert.match(text, /\d+ of the \d+ invalid hexes lie within 2 cells of where cutter 'wavy_sheet' and the box face z1 meet at a shallow angle/);
+});
+
 test('no console errors on the page', () => {
   assert.deepEqual(browser.errors, []);
 });

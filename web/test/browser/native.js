@@ -8,9 +8,15 @@ import { REPO_DIR } from './harness.js';
 
 export const CLI = process.env.HEXCUT_CLI ?? resolve(REPO_DIR, 'build/examples/cli/hexcut');
 
+// Its JSON report; exit status 3 (the mesh is invalid) still prints one.
 function cli(args) {
   if (!existsSync(CLI)) throw new Error(`native hexcut CLI not found at ${CLI} (build it, or set HEXCUT_CLI)`);
-  return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 1 << 28 }));
+  try {
+    return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 1 << 28, stdio: ['ignore', 'pipe', 'ignore'] }));
+  } catch (e) {
+    if (e.status === 3) return JSON.parse(e.stdout);
+    throw e;
+  }
 }
 
 // `hexcut cut` of a model file (or several) with the parameters the page used (state.inputs):
