@@ -30,7 +30,8 @@ std::string degrees_text(double degrees) {
 // (n * n + 6 * p + face), created when first met.
 class ContactTable {
  public:
-  ContactTable(const CutterPieces& cutters) : cutters_(cutters), n_(cutters.pieces.size()) {
+  explicit ContactTable(const CutterPieces& cutters)
+      : cutters_(cutters), n_(cutters.pieces.size()) {
     index_.assign(n_ * n_ + 6 * n_, -1);
   }
   void add_pair(size_t a, size_t b, int32_t node, double degrees) {

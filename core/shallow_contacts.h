@@ -48,7 +48,7 @@ std::vector<ShallowContact> find_shallow_contacts(const CutterPieces& cutters,
 
 // A warning for each contact within two cells of which lie poor hexes of the result: the
 // invalid ones (cell array "invalid") if there are any, else those with a scaled Jacobian
-// below kPoorScaledJacobian. Each poor hex is counted for the contact of its nearest contact node.
+// below kPoorScaledJacobian. Each poor hex counts for the contact of its nearest contact node.
 void explain_poor_hexes(const std::vector<ShallowContact>& contacts, const GridSpec& grid,
                         const HexMesh& mesh, const std::vector<CellField>& cell_fields,
                         std::vector<std::string>& warnings);
