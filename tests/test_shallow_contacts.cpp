@@ -115,18 +115,14 @@ TEST_CASE("shallow contacts: the poor hexes of a cut are counted where the sheet
       continue;
     }
     INFO(named);
-    // Unsmoothed, the block's other hexes are cubes: most of the 192 invalid hexes lie along
-    // the line where the sheets cross (176 within two cells of a node near both sheets; the
-    // others farther out in the wedge, 5.7 cells wide where the sheets are a cell apart).
+    // Unsmoothed, the block's other hexes are cubes: the invalid ones lie along the line where
+    // the sheets cross, where they are within a cell of both (at half a cell, 176 of the 192:
+    // the wedge is thinner than a cell up to 5.7 cells from the line).
     REQUIRE(invalid > 0);
     const std::string tail = " of the " + std::to_string(invalid) +
                              " invalid hexes lie within 2 cells of where cutters 'a' and 'b' "
                              "meet at a shallow angle: the part between them narrows to a wedge "
                              "of 10.0 degrees near (";
-    const size_t at = named.find(tail);
-    REQUIRE(at != std::string::npos);
-    const int64_t near = std::stoll(named.substr(0, at));
-    CHECK(near > invalid * 0.9);
-    CHECK(near <= invalid);
+    CHECK(named.find(std::to_string(invalid) + tail) == 0);
   }
 }
