@@ -1,9 +1,12 @@
 // The quality panel's text: counts of the cut, the check's verdict, and the paper-style table
 // (Avg / Std Dev / Min / Max per metric) with the number of elements outside the acceptable range.
-function fmt(v) {
+// Counts with thousands separators; other values with four decimals, or in exponent form when
+// large or small (a double from 2^53 up is an integer too: an inverted hex's condition number
+// of 3.7e34 is not a count).
+export function formatValue(v) {
   if (typeof v !== 'number') return v ?? '';
   if (!Number.isFinite(v)) return String(v);
-  if (Number.isInteger(v)) return v.toLocaleString('en-US');
+  if (Number.isSafeInteger(v)) return v.toLocaleString('en-US');
   return Math.abs(v) >= 1e4 || Math.abs(v) < 1e-3 ? v.toExponential(2) : v.toFixed(4);
 }
 
@@ -28,10 +31,10 @@ export function renderStats(container, result, metrics) {
   const keys = [...order.filter((k) => k in cut), ...Object.keys(cut).filter((k) => !order.includes(k))];
   const counts = [
     ...keys.map((k) => [words(k), cut[k]]),
-    ['Grid', `${grid.cells.join('×')}, h ${fmt(grid.cell_size)}`],
+    ['Grid', `${grid.cells.join('×')}, h ${formatValue(grid.cell_size)}`],
     ['Time', `${report.total_seconds.toFixed(2)} s`],
   ];
-  const countGrid = el('div', { className: 'counts' }, counts.flatMap(([k, v]) => [el('span', { textContent: k }), el('span', { textContent: fmt(v) })]));
+  const countGrid = el('div', { className: 'counts' }, counts.flatMap(([k, v]) => [el('span', { textContent: k }), el('span', { textContent: formatValue(v) })]));
 
   const verdict = check.valid
     ? el('p', { className: 'valid', textContent: 'Valid mesh: every check passed.' })
@@ -40,11 +43,11 @@ export function renderStats(container, result, metrics) {
   const head = el('tr', {}, ['', 'Avg.', 'Std. Dev.', 'Min.', 'Max.', 'Outside'].map((t) => el('th', { textContent: t })));
   const rows = metrics.filter((m) => stats.metrics[m.key]).map((m) => {
     const s = stats.metrics[m.key];
-    const range = `acceptable ${fmt(m.acceptable[0] ?? -Infinity)} – ${fmt(m.acceptable[1] ?? Infinity)}`;
-    const outside = el('td', { textContent: fmt(s.outside_acceptable ?? ''), title: range, className: s.outside_acceptable > 0 ? 'bad' : '' });
+    const range = `acceptable ${formatValue(m.acceptable[0] ?? -Infinity)} – ${formatValue(m.acceptable[1] ?? Infinity)}`;
+    const outside = el('td', { textContent: formatValue(s.outside_acceptable ?? ''), title: range, className: s.outside_acceptable > 0 ? 'bad' : '' });
     return el('tr', { className: m.key === 'shape' || m.key === 'scaled_jacobian' ? 'paper' : '' }, [
       el('td', { textContent: m.shortLabel ?? m.label.replace(/ \(.*\)$/, ''), title: `${m.label}, ${range}` }),
-      ...[s.average, s.std_dev, s.min, s.max].map((v) => el('td', { textContent: fmt(v) })),
+      ...[s.average, s.std_dev, s.min, s.max].map((v) => el('td', { textContent: formatValue(v) })),
       outside,
     ]);
   });
