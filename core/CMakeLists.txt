@@ -34,7 +34,7 @@ add_library(hexcut_core
   cut.cpp
   kept_part_meshing.cpp
   cut_guards.cpp
-  shallow_contacts.cpp
+  narrow_parts.cpp
   cut_report.cpp
   cell_labels.cpp
   fit_mesh.cpp

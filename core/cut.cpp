@@ -11,9 +11,9 @@
 #include "core/grid.h"
 #include "core/grid_field.h"
 #include "core/kept_part_meshing.h"
+#include "core/narrow_parts.h"
 #include "core/projection_surfaces.h"
 #include "core/quality_fields.h"
-#include "core/shallow_contacts.h"
 #include "core/surface_query.h"
 #include "core/touching_solids.h"
 #include "core/tri_surface_components.h"
@@ -174,8 +174,8 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   if (Status s = check_cutters_change_cells(pieces, grid, changing, result.warnings); !s) return s;
   warn_touching_closed_cutters(pieces, grid, fields, result.warnings);
   warn_cutters_touching_box(pieces, grid, fields, result.warnings);
-  const std::vector<ShallowContact> contacts =
-      find_shallow_contacts(pieces, changing, grid, fields, queries);
+  const std::vector<NarrowPart> narrow_parts =
+      find_narrow_parts(pieces, changing, grid, fields, queries);
   clock.end("classify");
 
   const ProjectionSurfaces projection(cutters, options.crease_degrees);
@@ -237,7 +237,7 @@ Result<CutResult> cut(const std::vector<TriSurface>& input_cutters, const CutOpt
   result.check = std::move(checked.check);
   result.quality = checked.quality.report;
   result.cell_fields = cut_cell_fields(std::move(checked.quality));
-  explain_poor_hexes(contacts, grid, result.mesh, result.cell_fields, result.warnings);
+  explain_poor_hexes(narrow_parts, grid, result.mesh, result.cell_fields, result.warnings);
   result.stats.final_hexes = result.mesh.num_hexes();
   result.stats.final_nodes = result.mesh.num_nodes();
   clock.end("check");

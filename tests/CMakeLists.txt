@@ -34,7 +34,7 @@ add_executable(hexcut_tests
   test_cavities.cpp
   test_touching_solids.cpp
   test_crossing_cutters.cpp
-  test_shallow_contacts.cpp
+  test_narrow_parts.cpp
   test_buffer_layers.cpp
   test_smoother_searches.cpp
   test_threads.cpp

@@ -260,12 +260,13 @@ TEST_CASE("hostile cut: a self-intersecting closed cutter is refused for keep in
     check_refused({dented}, o, where);
     check_refused({dented}, o, count + ": a closed cutter that crosses itself has no well-defined");
   }
-  // Keep all meshes it, and says where the regions may be wrong.
+  // Keep all meshes it, and says where the regions may be wrong (first; unsmoothed, its spike
+  // is named as a thin part too).
   CutOptions o = small();
   o.keep = Keep::kAll;
   Result<CutResult> r = cut({dented}, o);
   REQUIRE(r.ok());
-  REQUIRE(r->warnings.size() == 1);
+  REQUIRE(count_has(r->warnings, "is self-intersecting") == 1);
   CHECK(r->warnings[0].rfind(where, 0) == 0);
   CHECK(r->warnings[0].find(count + "; its inside is ambiguous") != std::string::npos);
   // Triangles are numbered in the cutter as given, also when it has several components.

@@ -87,7 +87,7 @@ TEST_CASE("real models: the flange's sharp edges captured at 40 cells") {
   const CutResult r = flange_at_40_cells(35);
   // Valid as fitted: no crease node had to let go of its crease.
   CHECK(r.check.valid());
-  CHECK(r.warnings.empty());
+  for (const std::string& w : r.warnings) CHECK(w.find("let go") == std::string::npos);
   // Rounded off, the edges lose 0.85 % of the volume; captured, it is within 0.3 %.
   CHECK(mesh_volume(r.mesh) == Approx(1.562310365893753e-05).epsilon(0.003));
 }

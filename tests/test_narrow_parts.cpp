@@ -1,4 +1,5 @@
-// Cutters that meet each other or the box at a shallow angle, and the poor hexes near them.
+// Parts too narrow for the hexes: cutters that meet each other or the box at a shallow angle,
+// parts thinner than two cells; and the poor hexes near them.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -7,7 +8,7 @@
 #include "core/cut.h"
 #include "core/grid.h"
 #include "core/grid_field.h"
-#include "core/shallow_contacts.h"
+#include "core/narrow_parts.h"
 #include "core/surface_query.h"
 #include "surface_builders.h"
 
@@ -20,7 +21,7 @@ const double kPi = 3.14159265358979323846;
 const Box kBlock{Vec3::Constant(-0.5), Vec3::Constant(0.5)};
 
 // The contacts of `surfaces` (each its own piece) in the block at `cells`.
-std::vector<ShallowContact> contacts_of(const std::vector<TriSurface>& surfaces, int64_t cells) {
+std::vector<NarrowPart> narrow_parts_of(const std::vector<TriSurface>& surfaces, int64_t cells) {
   const GridSpec grid = grid_spec_from_cells(kBlock, cells).value();
   std::vector<SurfaceQuery> queries;
   std::vector<GridField> fields;
@@ -31,8 +32,8 @@ std::vector<ShallowContact> contacts_of(const std::vector<TriSurface>& surfaces,
     source.push_back(static_cast<int32_t>(source.size()));
   }
   const CutterPieces pieces{surfaces, surfaces, source};
-  return find_shallow_contacts(pieces, pieces_changing_cells(pieces, grid, fields), grid, fields,
-                               queries);
+  return find_narrow_parts(pieces, pieces_changing_cells(pieces, grid, fields), grid, fields,
+                           queries);
 }
 
 // The sheet z = slope x + height over [-0.8, 0.8]^2, normal up.
@@ -45,10 +46,10 @@ TriSurface sloped_sheet(const std::string& name, double slope, double height) {
 
 }  // namespace
 
-TEST_CASE("shallow contacts: two sheets crossing at 10 degrees, not at 60") {
+TEST_CASE("narrow parts: two sheets crossing at 10 degrees, not at 60") {
   for (const double degrees : {10.0, 60.0}) {
     INFO(degrees);
-    const std::vector<ShallowContact> contacts = contacts_of(
+    const std::vector<NarrowPart> contacts = narrow_parts_of(
         {sloped_sheet("a", 0, 0.01), sloped_sheet("b", std::tan(degrees * kPi / 180), 0.01)}, 20);
     if (degrees == 60) {
       CHECK(contacts.empty());
@@ -56,42 +57,45 @@ TEST_CASE("shallow contacts: two sheets crossing at 10 degrees, not at 60") {
     }
     // The sheets cross the faces x0, x1 at 80 degrees or more, y0 and y1 at 90.
     REQUIRE(contacts.size() == 1);
-    CHECK(contacts[0].between == "cutters 'a' and 'b'");
-    CHECK(contacts[0].degrees == Approx(10).margin(1e-6));
+    CHECK(contacts[0].where == "cutters 'a' and 'b'");
+    CHECK(contacts[0].narrowest() == Approx(10).margin(1e-6));
+    CHECK(contacts[0].kind == NarrowPart::Kind::kWedge);
     CHECK_FALSE(contacts[0].nodes.empty());
   }
 }
 
-TEST_CASE("shallow contacts: the wedge outside two spheres that barely overlap") {
+TEST_CASE("narrow parts: the wedge outside two spheres that barely overlap") {
   // Radius 0.3, centres 0.59 apart: along the circle where they cross, the outward normals
   // are 158.9 degrees apart, so the part outside both narrows to 21.1 degrees there (less
   // towards the gap beside it); centres 0.3 apart cross at 120 degrees.
   for (const double apart : {0.59, 0.3}) {
     INFO(apart);
-    const std::vector<ShallowContact> contacts =
-        contacts_of({test::icosphere(Vec3(-apart / 2, 0, 0), 0.3, 4),
-                     test::icosphere(Vec3(apart / 2, 0, 0), 0.3, 4)},
-                    24);
+    const std::vector<NarrowPart> contacts =
+        narrow_parts_of({test::icosphere(Vec3(-apart / 2, 0, 0), 0.3, 4),
+                         test::icosphere(Vec3(apart / 2, 0, 0), 0.3, 4)},
+                        24);
     if (apart == 0.3) {
       CHECK(contacts.empty());
       continue;
     }
+    for (auto& c : contacts)
+      UNSCOPED_INFO(c.where << " " << c.narrowest() << " " << c.nodes.size());
     REQUIRE(contacts.size() == 1);
-    CHECK(contacts[0].between.find("cutters '") == 0);
-    CHECK(contacts[0].degrees < 21.1);
+    CHECK(contacts[0].where.find("cutters '") == 0);
+    CHECK(contacts[0].narrowest() < 21.1);
   }
 }
 
-TEST_CASE("shallow contacts: a sheet leaving the block through a face at 10 degrees") {
+TEST_CASE("narrow parts: a sheet leaving the block through a face at 10 degrees") {
   // z = 0.45 + tan(10) x reaches the face z = 0.5 at x = 0.284 and leaves the block there.
-  const std::vector<ShallowContact> contacts =
-      contacts_of({sloped_sheet("s", std::tan(10 * kPi / 180), 0.45)}, 20);
+  const std::vector<NarrowPart> contacts =
+      narrow_parts_of({sloped_sheet("s", std::tan(10 * kPi / 180), 0.45)}, 20);
   REQUIRE(contacts.size() == 1);
-  CHECK(contacts[0].between == "cutter 's' and the box face z1");
-  CHECK(contacts[0].degrees == Approx(10).margin(1e-6));
+  CHECK(contacts[0].where == "cutter 's' and the box face z1");
+  CHECK(contacts[0].narrowest() == Approx(10).margin(1e-6));
 }
 
-TEST_CASE("shallow contacts: the poor hexes of a cut are counted where the sheets meet") {
+TEST_CASE("narrow parts: the poor hexes of a cut are counted where the sheets meet") {
   CutOptions options;
   options.box = kBlock;
   options.cells = 16;
@@ -124,5 +128,27 @@ TEST_CASE("shallow contacts: the poor hexes of a cut are counted where the sheet
                              "meet at a shallow angle: the part between them narrows to a wedge "
                              "of 10.0 degrees near (";
     CHECK(named.find(std::to_string(invalid) + tail) == 0);
+  }
+}
+
+TEST_CASE("narrow parts: a slab thinner than two cells, not one of three") {
+  // Boxes across the block, 1.5 and then 3 cells thick (cells of 0.05): the first holds two
+  // nodes along z between nodes outside it, the second three.
+  for (const double cells : {1.5, 3.0}) {
+    INFO(cells);
+    const double half = 0.025 * cells;
+    TriSurface slab = test::axis_box(Vec3(-0.8, -0.8, 0.013 - half), Vec3(0.8, 0.8, 0.013 + half));
+    slab.name = "slab";
+    const std::vector<NarrowPart> parts = narrow_parts_of({slab}, 20);
+    if (cells == 3) {
+      CHECK(parts.empty());
+      continue;
+    }
+    REQUIRE(parts.size() == 1);
+    CHECK(parts[0].kind == NarrowPart::Kind::kThin);
+    CHECK(parts[0].where == "inside cutter 'slab'");
+    // Along z, the run of nodes inside it (two) and the distances of the nodes across from it:
+    // its 1.5 cells, exactly.
+    CHECK(parts[0].narrowest() == Approx(1.5).margin(1e-9));
   }
 }
