@@ -110,10 +110,6 @@ class NodesAround {
   int32_t node_[27] = {};
 };
 
-}  // namespace
-
-namespace {
-
 // The wedges between two pieces, and between a piece and the face its nodes lie on.
 void find_wedges(const CutterPieces& cutters, const std::vector<uint8_t>& changing,
                  const GridSpec& grid, const std::vector<GridField>& fields,
