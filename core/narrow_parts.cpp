@@ -12,16 +12,13 @@
 namespace hexcut {
 namespace {
 
-constexpr double kDegrees = 180 / 3.14159265358979323846;
 constexpr int32_t kReach = 2;  // cells from a part's nodes within which a poor hex is counted
 // A run of nodes along an axis crosses a thin part where the surface's normals at its two
 // ends are within 60 degrees of opposite.
 constexpr double kFacingCosine = 0.5;
 
-// The angle between two unit vectors, in degrees (atan2: the same bits in every build).
-double degrees_between(const Vec3& a, const Vec3& b) {
-  return kDegrees * portable_atan2(a.cross(b).norm(), a.dot(b));
-}
+// The angle between two vectors, in degrees (the same bits in every build).
+double degrees_between(const Vec3& a, const Vec3& b) { return 180 / M_PI * portable_angle(a, b); }
 
 std::string fixed_text(double value, int decimals) {
   char text[24];

@@ -93,4 +93,8 @@ double portable_atan2(double y, double x) {
   return x > 0 ? base : kPi - base;
 }
 
+double portable_angle(const Vec3& a, const Vec3& b) {
+  return portable_atan2(a.cross(b).norm(), a.dot(b));
+}
+
 }  // namespace hexcut

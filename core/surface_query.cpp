@@ -21,8 +21,7 @@ double box_distance_squared(const Box& box, const Vec3& p) {
 }
 
 double corner_angle(const Vec3& at, const Vec3& u, const Vec3& v) {
-  const Vec3 a = u - at, b = v - at;
-  return portable_atan2(a.cross(b).norm(), a.dot(b));
+  return portable_angle(u - at, v - at);
 }
 
 }  // namespace
