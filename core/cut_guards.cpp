@@ -78,6 +78,10 @@ Vec3 centroid(const TriSurface& s, int32_t triangle) {
 
 }  // namespace
 
+std::string box_face_name(int axis, int side) {
+  return std::string(1, static_cast<char>('x' + axis)) + (side ? "1" : "0");
+}
+
 Status check_cut_options(const CutOptions& options) {
   if (Status s = validate_cell_count(options.cells); !s) return s;
   const double limit = options.memory_limit_bytes;
@@ -182,8 +186,11 @@ Status check_cutters_change_cells(const CutterPieces& cutters, const GridSpec& g
                                   std::vector<std::string>& warnings) {
   std::vector<uint8_t> meets(cutters.inputs.size(), 0), changes(cutters.inputs.size(), 0);
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
-    if (surface_meets_box(cutters.pieces[p], grid.box)) meets[cutters.source[p]] = 1;
-    if (piece_changes[p]) changes[cutters.source[p]] = 1;
+    // A piece that changes a cell meets the box (pieces_changing_cells asked).
+    if (piece_changes[p])
+      changes[cutters.source[p]] = meets[cutters.source[p]] = 1;
+    else if (surface_meets_box(cutters.pieces[p], grid.box))
+      meets[cutters.source[p]] = 1;
   }
   const std::string why =
       " changes no cell at this resolution (no cell is mostly on its inner side: where it meets "
@@ -296,7 +303,6 @@ void warn_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid
                                std::vector<std::string>& warnings) {
   const double near = 0.5 * grid.spacing().minCoeff();
   const int32_t last[3] = {grid.nx, grid.ny, grid.nz};
-  const std::string axis_name[3] = {"x", "y", "z"}, side_name[2] = {"0", "1"};
   for (size_t p = 0; p < cutters.pieces.size(); ++p) {
     const bool closed = cutters.pieces[p].closed;
     const std::vector<double>& sdf = fields[p].sdf;
@@ -317,7 +323,7 @@ void warn_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid
         fixed[axis] = side ? last[axis] : 0;
         const BoxPartContact c = box_part_contact(grid, sdf, closed, fixed, near);
         crossed[axis][side] = c.crossed;
-        if (c.near_node >= 0) add_place("face " + axis_name[axis] + side_name[side], c.near_node);
+        if (c.near_node >= 0) add_place("face " + box_face_name(axis, side), c.near_node);
       }
     // The edges between two faces that it crosses, where it may pass by the edge (x0y1 between
     // the faces x0 and y1); by an edge of a face it does not cross, that face was named.
@@ -331,9 +337,7 @@ void warn_cutters_touching_box(const CutterPieces& cutters, const GridSpec& grid
             fixed[b] = side_b ? last[b] : 0;
             const BoxPartContact c = box_part_contact(grid, sdf, closed, fixed, near);
             if (c.near_node >= 0)
-              add_place(
-                  "edge " + axis_name[a] + side_name[side_a] + axis_name[b] + side_name[side_b],
-                  c.near_node);
+              add_place("edge " + box_face_name(a, side_a) + box_face_name(b, side_b), c.near_node);
           }
     if (places.empty()) continue;
     warnings.push_back("cutter '" + cutters.inputs[cutters.source[p]].name +

@@ -25,6 +25,10 @@ struct CutterPieces {
   const std::vector<int32_t>& source;
 };
 
+// A face of the box as messages name it: x0 for the face of least x, ..., z1 (side 1: the
+// greatest).
+std::string box_face_name(int axis, int side);
+
 // Options that need no cutters: the cell count first (the default box depends on it), the
 // memory limit, smoothing sweeps and the crease angle.
 Status check_cut_options(const CutOptions& options);

@@ -39,9 +39,9 @@ class PartTable {
         [&] { return "cutters '" + name(a) + "' and '" + name(b) + "'"; });
   }
   void add_face_wedge(size_t p, int face, int32_t node, double degrees) {
-    static const char* const kFace[6] = {"x0", "x1", "y0", "y1", "z0", "z1"};
-    add(n_ * n_ + 6 * p + face, NarrowPart::Kind::kWedge, node, degrees,
-        [&] { return "cutter '" + name(p) + "' and the box face " + kFace[face]; });
+    add(n_ * n_ + 6 * p + face, NarrowPart::Kind::kWedge, node, degrees, [&] {
+      return "cutter '" + name(p) + "' and the box face " + box_face_name(face / 2, face % 2);
+    });
   }
   void add_thin(size_t p, bool front, int32_t node, double cells) {
     add(n_ * n_ + 6 * n_ + 2 * p + front, NarrowPart::Kind::kThin, node, cells, [&] {
@@ -249,9 +249,12 @@ void explain_poor_hexes(const std::vector<NarrowPart>& parts, const GridSpec& gr
   if (!invalid || !scaled_jacobian) return;
   const bool any_invalid =
       std::any_of(invalid->values.begin(), invalid->values.end(), [](double v) { return v != 0; });
-  auto is_poor = [&](int32_t h) {
-    return any_invalid ? invalid->values[h] != 0 : scaled_jacobian->values[h] < kPoorScaledJacobian;
-  };
+  std::vector<int32_t> poor;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    if (any_invalid ? invalid->values[h] != 0 : scaled_jacobian->values[h] < kPoorScaledJacobian)
+      poor.push_back(h);
+  // The tables below take 8 bytes per grid node: not for a mesh with no poor hex.
+  if (poor.empty()) return;
   // Each grid node's part: the narrowest of those it belongs to, by the fraction of its limit.
   auto narrowness = [&](int32_t c) {
     return parts[c].narrowest() /
@@ -273,10 +276,7 @@ void explain_poor_hexes(const std::vector<NarrowPart>& parts, const GridSpec& gr
   const int32_t last[3] = {grid.nx, grid.ny, grid.nz};
   std::vector<int64_t> poor_near(parts.size(), 0);
   std::vector<int32_t> narrowest_near(parts.size(), -1);  // index into the part's nodes
-  int64_t poor = 0;
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (!is_poor(h)) continue;
-    ++poor;
+  for (int32_t h : poor) {
     Vec3 centre = Vec3::Zero();
     for (int k = 0; k < 8; ++k) centre += mesh.node(mesh.hex(h)[k]) / 8;
     const Vec3 at = (centre - grid.box.lo).cwiseQuotient(spacing);
@@ -323,8 +323,9 @@ void explain_poor_hexes(const std::vector<NarrowPart>& parts, const GridSpec& gr
             : "the part " + part.where + " is thinner than " + number_text(kThinCells) +
                   " cells: " + fixed_text(size, 2) + " cells across" + near +
                   ", too thin for the hexes to turn in; use more cells";
-    warnings.push_back(std::to_string(poor_near[c]) + " of the " + std::to_string(poor) + " " +
-                       what + " lie within " + std::to_string(kReach) + " cells of where " + why);
+    warnings.push_back(std::to_string(poor_near[c]) + " of the " + std::to_string(poor.size()) +
+                       " " + what + " lie within " + std::to_string(kReach) + " cells of where " +
+                       why);
   }
 }
 
