@@ -37,8 +37,8 @@ struct CutOptions {
   bool sheet_per_crossing_cutter = true;
   // A cut whose estimated memory exceeds this is refused before anything is allocated.
   double memory_limit_bytes = 8e9;
-  // Threads of the check and the quality evaluation (parallel.h; 1 in WebAssembly whatever
-  // this says). The result is the same for any count.
+  // Threads of the smoothing sweeps, the check and the quality evaluation (parallel.h; 1 in
+  // WebAssembly whatever this says). The result is the same for any count.
   int32_t threads = 1;
 };
 

@@ -128,6 +128,7 @@ KeptPart mesh_kept_part(const MeshingInputs& in, Keep mesh_keep, std::vector<Gri
   if (in.options.smooth_iterations > 0) {
     SmoothOptions smooth;
     smooth.laplacian_iterations = in.options.smooth_iterations;
+    smooth.threads = in.options.threads;
     // Other sweep counts only for the kept side's first smoothing: with both sides meshed or
     // after the surfaces let go they mended no tangle (the elephant at 42 to 120 cells: every
     // minimum the same but at 54 cells, 0.238 -> 0.212) and doubled the time of those cuts (51

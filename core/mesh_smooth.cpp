@@ -34,7 +34,7 @@ void run_steps(smoothing::Smoother& smoother, const UnionBoundary& unions,
   std::fill(active.begin(), active.end(), 1);
   for (int i = 0; i < options.newton_sweeps; ++i, ++done) {
     if (progress && !progress("smooth", static_cast<double>(done) / total)) break;
-    smoother.newton_sweep(nodes, cube(options.newton_skip_quality), options.over_relaxation,
+    smoother.newton_sweep(cube(options.newton_skip_quality), options.over_relaxation,
                           options.lengthen_newton_steps, active, next_active);
     start_next_sweep();
   }
@@ -50,7 +50,7 @@ void run_steps(smoothing::Smoother& smoother, const UnionBoundary& unions,
     if (pass == 0 || pass == options.optimize_passes / 2)
       std::fill(active.begin(), active.end(), 1);
     const int64_t moved =
-        smoother.optimise(nodes, cube(options.target_quality), soft, active, next_active);
+        smoother.optimise(cube(options.target_quality), soft, active, next_active);
     start_next_sweep();
     stats.optimised_nodes += moved;
     if (moved == 0 && soft) break;
@@ -113,7 +113,8 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
   std::vector<NodeConstraint> start_constraints, best_constraints;
   double best_worst = 0;
   {
-    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers,
+                                 options.threads);
     band = smoother.nodes();
     stats.band_nodes = static_cast<int64_t>(band.size());
     stats.passes = 1;
@@ -130,7 +131,8 @@ SmoothStats smooth_mesh(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
     if (!redone) save(best, best_constraints);
     redone = true;
     restore(start, start_constraints);
-    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers);
+    smoothing::Smoother smoother(mesh, constraints, projection, box, options.band_layers,
+                                 options.threads);
     stats.optimised_nodes = 0;
     run_steps(smoother, unions, redo, progress, stats);
     ++stats.passes;

@@ -38,6 +38,7 @@ struct SmoothOptions {
   double edge_target_quality = 0.65;  // ... of the edges of hexes below this
   int32_t patch_passes = 3;           // passes of joint moves of the nodes around a poor hex
   double patch_target_quality = 0.7;  // ... of the hexes below this
+  int threads = 1;  // of the sweeps (core/parallel.h); the result is the same for any count
 };
 
 struct SmoothStats {

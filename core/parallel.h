@@ -26,4 +26,11 @@ void parallel_ranges(int64_t count, int threads,
 // Runs the tasks, at most `threads` at a time (tasks[i] on thread i % threads, in order).
 void parallel_tasks(int threads, const std::vector<std::function<void()>>& tasks);
 
+// Calls body(thread, item) for every item of every level, level by level: the items of level l,
+// [level_offsets[l], level_offsets[l + 1]), in `threads` contiguous ranges at once, and a level
+// only once the one before has ended (its writes seen by the next). For a Gauss-Seidel sweep
+// whose items of one level do not touch each other: the same result as one thread.
+void parallel_levels(const std::vector<int64_t>& level_offsets, int threads,
+                     const std::function<void(int thread, int64_t item)>& body);
+
 }  // namespace hexcut

@@ -4,11 +4,14 @@
 
 #include <cstring>
 
+#include "core/parallel.h"
+
 namespace hexcut {
 namespace smoothing {
 
 Smoother::Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-                   const ProjectionSurfaces& projection, const Box& box, int32_t band_layers)
+                   const ProjectionSurfaces& projection, const Box& box, int32_t band_layers,
+                   int threads)
     : mesh_(mesh),
       constraints_(constraints),
       projection_(projection),
@@ -17,6 +20,8 @@ Smoother::Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       nodes_(band(band_layers)),
       movable_(mesh.num_nodes(), 0),
       slot_(mesh.num_hexes(), -1),
+      threads_(std::max(threads, 1)),
+      visits_(threads_),
       last_step_(mesh.num_nodes(), 0),
       patch_index_(mesh.num_nodes(), -1) {
   for (int32_t node : nodes_) movable_[node] = 1;
@@ -35,6 +40,73 @@ Smoother::Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       frames_.push_back(hex_frames(mesh.corners(*h)));
     }
   find_laplacian_neighbours();
+  if (threads_ > 1) find_levels();
+}
+
+void Smoother::find_levels() {
+  std::vector<int32_t> level(nodes_.size()), hex_level(mesh_.num_hexes(), -1);
+  int32_t levels = 0;
+  for (size_t b = 0; b < nodes_.size(); ++b) {
+    const int32_t node = nodes_[b];
+    int32_t l = 0;
+    for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h)
+      l = std::max(l, hex_level[*h] + 1);
+    for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h)
+      hex_level[*h] = l;
+    level[b] = l;
+    levels = std::max(levels, l + 1);
+  }
+  level_offsets_.assign(levels + 1, 0);
+  for (int32_t l : level) ++level_offsets_[l + 1];
+  for (int32_t l = 0; l < levels; ++l) level_offsets_[l + 1] += level_offsets_[l];
+  level_nodes_.resize(nodes_.size());
+  std::vector<int64_t> next(level_offsets_.begin(), level_offsets_.end() - 1);
+  for (size_t b = 0; b < nodes_.size(); ++b) level_nodes_[next[level[b]]++] = b;
+  thread_marks_.assign(threads_ - 1, std::vector<uint8_t>(mesh_.num_nodes(), 0));
+}
+
+int64_t Smoother::sweep(const std::vector<uint8_t>& active, std::vector<uint8_t>& next_active,
+                        double work_below,
+                        const std::function<bool(Visit& visit, size_t b)>& visit) {
+  if (threads_ == 1) {
+    int64_t count = 0;
+    for (size_t b = 0; b < nodes_.size(); ++b)
+      if (active[nodes_[b]] && visit(visits_[0], b)) {
+        mark_neighbourhood(nodes_[b], next_active);
+        ++count;
+      }
+    return count;
+  }
+  // The active nodes of each level, in two parts run one after the other (the nodes of a
+  // level go in any order): those below `work_below` now, then the others, which seldom do
+  // more than look. Each part is shared out evenly, in contiguous ranges, so that the threads
+  // seldom write to the same cache lines.
+  active_offsets_.assign(1, 0);
+  active_nodes_.clear();
+  for (size_t l = 0; l + 1 < level_offsets_.size(); ++l)
+    for (const bool poor : {true, false}) {
+      for (int64_t i = level_offsets_[l]; i < level_offsets_[l + 1]; ++i) {
+        const int32_t node = nodes_[level_nodes_[i]];
+        if (active[node] && (work_below == INFINITY || current_quality(node) < work_below) == poor)
+          active_nodes_.push_back(level_nodes_[i]);
+      }
+      active_offsets_.push_back(static_cast<int64_t>(active_nodes_.size()));
+    }
+  std::vector<int64_t> counts(threads_, 0);
+  parallel_levels(active_offsets_, threads_, [&](int thread, int64_t item) {
+    const size_t b = static_cast<size_t>(active_nodes_[item]);
+    if (!visit(visits_[thread], b)) return;
+    // Neighbourhoods of nodes of one level can overlap: each thread marks its own.
+    mark_neighbourhood(nodes_[b], thread == 0 ? next_active : thread_marks_[thread - 1]);
+    ++counts[thread];
+  });
+  for (std::vector<uint8_t>& marks : thread_marks_) {
+    for (size_t n = 0; n < marks.size(); ++n) next_active[n] |= marks[n];
+    std::fill(marks.begin(), marks.end(), 0);
+  }
+  int64_t count = 0;
+  for (int64_t c : counts) count += c;
+  return count;
 }
 
 void Smoother::refresh_frames() {
@@ -48,24 +120,24 @@ double Smoother::worst_quality() const {
   return worst;
 }
 
-void Smoother::load_star(int32_t node, std::vector<double>& scratch) {
-  star_.load(mesh_, node_hexes_, node);
-  kept_.clear();
+void Smoother::load_star(Visit& visit, int32_t node) {
+  visit.star.load(mesh_, node_hexes_, node);
+  visit.kept.clear();
   for (int32_t i = node_hexes_.offsets[node]; i < node_hexes_.offsets[node + 1]; ++i) {
     // The frames at the four corners the node does not enter keep their values.
     const HexFrames& f = frames_[slot_[node_hexes_.hexes[i]]];
-    kept_.push_back(
-        f.least_kept(frames_with_corner(star_.hexes[i - node_hexes_.offsets[node]].corner)));
+    visit.kept.push_back(
+        f.least_kept(frames_with_corner(visit.star.hexes[i - node_hexes_.offsets[node]].corner)));
   }
-  ensure_scratch(scratch, node);
+  ensure_scratch(visit.scratch, node);
 }
 
-double Smoother::local_quality(const Vec3& p, double* scratch, double give_up,
+double Smoother::local_quality(Visit& visit, const Vec3& p, double* scratch, double give_up,
                                const QualityBound* bound) {
   double worst = INFINITY;
-  for (size_t i = 0; i < star_.hexes.size(); ++i) {
-    const int k = star_.hexes[i].corner;
-    HexCorners& corners = star_.hexes[i].corners;
+  for (size_t i = 0; i < visit.star.hexes.size(); ++i) {
+    const int k = visit.star.hexes[i].corner;
+    HexCorners& corners = visit.star.hexes[i].corners;
     corners[k] = p;
     double* out = scratch + kScratch * i;
     // The hex's quality is at most max(v, -1) for each of its frame values v (-1 when a
@@ -79,7 +151,7 @@ double Smoother::local_quality(const Vec3& p, double* scratch, double give_up,
       hex_worst = std::min(hex_worst, out[2 + e]);
     }
     hex_worst = std::min(hex_worst, centre_quality(corners, bound));
-    out[0] = hex_quality_of(std::min(hex_worst, kept_[i]));
+    out[0] = hex_quality_of(std::min(hex_worst, visit.kept[i]));
     worst = std::min(worst, out[0]);
     if (worst < give_up) break;
   }

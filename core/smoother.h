@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/hex_mesh.h"
@@ -66,10 +67,22 @@ inline bool beats(double worst, double badness, double best_worst, double best_b
 // would halve forever.
 inline bool is_step_scale(double length) { return length > 0 && std::isfinite(length); }
 
+// What a node visit changes while it tries positions: the node's hexes, the least values of
+// the frames it does not enter, and the values of a trial and of the best position. A thread
+// has its own: the sweeps visit nodes on several threads (see Smoother::sweep).
+struct Visit {
+  NodeStar star;
+  std::vector<double> kept;  // per hex of star: its least value of the frames kept
+  std::vector<double> scratch, best_scratch;
+};
+
 class Smoother {
  public:
+  // `threads`: of the Laplacian, Newton and compass sweeps; the result is the same for any
+  // count.
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
-           const ProjectionSurfaces& projection, const Box& box, int32_t band_layers);
+           const ProjectionSurfaces& projection, const Box& box, int32_t band_layers,
+           int threads = 1);
 
   // The movable nodes.
   const std::vector<int32_t>& nodes() const { return nodes_; }
@@ -81,17 +94,17 @@ class Smoother {
   // <= 0 where one has an inverted or degenerate frame.
   double worst_quality() const;
 
-  // Copies the node's hexes for local_quality and node_energy, which evaluate them with the
-  // node at many trial positions; sizes `scratch` for them.
-  void load_star(int32_t node, std::vector<double>& scratch);
+  // Copies the node's hexes into the visit for local_quality and node_energy, which evaluate
+  // them with the node at many trial positions; sizes the visit's scratch for them.
+  void load_star(Visit& visit, int32_t node);
 
   // Worst quality of the hexes around the node of load_star() if it stood at `p` (puts it
-  // there in star_); keeps in `scratch`, per hex of the node, kScratch values for move(): the
-  // hex's quality, then the values of the frames at the node's corner and at its three edge
-  // neighbours.
+  // there in the visit's star); keeps in `scratch`, per hex of the node, kScratch values for
+  // move(): the hex's quality, then the values of the frames at the node's corner and at its
+  // three edge neighbours.
   // Stops early, returning a value below `give_up`, once a frame is worse than it (the caller
   // rejects such a position anyway). With a bound, frames certainly above it take its value.
-  double local_quality(const Vec3& p, double* scratch, double give_up = -INFINITY,
+  double local_quality(Visit& visit, const Vec3& p, double* scratch, double give_up = -INFINITY,
                        const QualityBound* bound = nullptr);
 
   // What local_quality would leave in `scratch` for the node where it stands: the kept values.
@@ -116,10 +129,9 @@ class Smoother {
   int32_t num_nodes() const { return mesh_.num_nodes(); }
 
   // Compass search on the node's free directions for the move that raises the worst scaled
-  // Jacobian of its hexes the most. `scratch` and `best_scratch` take local_quality's values
-  // of the trial position and of the best one.
-  bool optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
-                     std::vector<double>& best_scratch);
+  // Jacobian of its hexes the most. The visit's `scratch` and `best_scratch` take
+  // local_quality's values of the trial position and of the best one.
+  bool optimise_node(Visit& visit, int32_t node, bool soft);
 
   // Pattern search on joint moves of the two nodes of an edge: translated together or pulled
   // apart along each axis. The node-by-node search stalls where moving either node alone
@@ -136,13 +148,12 @@ class Smoother {
   // lengthens a step taken in full (if `lengthen`) and else backtracks. A node whose frames are all
   // valid stays valid; one with an inverted frame lowers the regularised energy, which untangles
   // it. Returns how much the energy fell (infinity while untangling; 0 when it stayed).
-  double newton_node(int32_t node, double over_relaxation, bool lengthen,
-                     std::vector<double>& scratch);
+  double newton_node(Visit& visit, int32_t node, double over_relaxation, bool lengthen);
 
   // One Newton sweep over the active nodes that have a hex below `skip_quality`; a node whose
   // energy fell marks its neighbourhood for the next sweep.
-  void newton_sweep(const std::vector<int32_t>& nodes, double skip_quality, double over_relaxation,
-                    bool lengthen, std::vector<uint8_t>& active, std::vector<uint8_t>& next_active);
+  void newton_sweep(double skip_quality, double over_relaxation, bool lengthen,
+                    std::vector<uint8_t>& active, std::vector<uint8_t>& next_active);
 
   // Moves each band node that the fitting left short of its constraint (its snap halved so
   // that no cell collapsed) as far onto it as its hexes allow: the whole way, or half, a
@@ -156,8 +167,8 @@ class Smoother {
 
   // One pass over the poor nodes marked active; marks the neighbourhoods of the nodes that
   // moved for the next pass (a node whose hexes did not change would search in vain again).
-  int64_t optimise(const std::vector<int32_t>& nodes, double target, bool soft,
-                   std::vector<uint8_t>& active, std::vector<uint8_t>& next_active);
+  int64_t optimise(double target, bool soft, std::vector<uint8_t>& active,
+                   std::vector<uint8_t>& next_active);
 
   // Joint ascent of the movable nodes within two hex layers of a poor hex. The node and edge
   // searches stall on plateaus, where each node is held by several equally poor hexes that
@@ -174,6 +185,21 @@ class Smoother {
   void mark_neighbourhood(int32_t node, std::vector<uint8_t>& marks) const;
 
  private:
+  // Calls visit(v, b) for each active band node (b: its index in nodes()) in band order, and marks
+  // in `next_active` the neighbourhood of each node for which it returns true; returns how
+  // many did. With threads, level by level (see find_levels): a node's visit reads and
+  // writes only the node, its hexes and their corners, so visits that share no hex run at
+  // once, and each node still comes after the band nodes before it that share a hex with
+  // it: every visit sees what the plain order leaves, and the result is the same bit for bit.
+  int64_t sweep(const std::vector<uint8_t>& active, std::vector<uint8_t>& next_active,
+                double work_below, const std::function<bool(Visit& visit, size_t b)>& visit);
+
+  // The band's nodes by level, for sweeps on several threads: a node's level is one more than
+  // the highest level of the band nodes before it that share a hex with it.
+  void find_levels();
+
+  bool laplacian_node(Visit& visit, size_t b, const QualityBound& floor);
+
   // p: the point of the node's constraint nearest x. False for a node on one patch that would
   // stop on the patch's crease, which it does not hold, and for a node on a crease that would
   // stop at the crease's end, a corner: flat against the curve nodes there, or on the corner
@@ -300,8 +326,12 @@ class Smoother {
   std::vector<int32_t> laplacian_offsets_, laplacian_neighbours_;  // per band node, see above
   std::vector<int32_t> slot_;  // per hex: its HexFrames, or -1 away from the band
   std::vector<HexFrames> frames_;
-  NodeStar star_;                   // the hexes of the node being moved, see load_star
-  std::vector<double> kept_;        // per hex of star_: its least value of the frames kept
+  int threads_;
+  std::vector<Visit> visits_;  // one per thread; the first for the steps that are not sweeps
+  std::vector<int64_t> level_offsets_;                  // of level_nodes_, per level
+  std::vector<int64_t> level_nodes_;                    // band indices, level by level
+  std::vector<std::vector<uint8_t>> thread_marks_;      // next_active of the other threads
+  std::vector<int64_t> active_offsets_, active_nodes_;  // of a sweep: its active level_nodes_
   std::vector<EdgeHex> edge_star_;  // the hexes of the edge being moved, see load_edge_star
   std::vector<float> last_step_;    // per node: the compass step of its last improvement
   // The patch ascent's nodes, moves, the hexes of the moved nodes and their trial frames.

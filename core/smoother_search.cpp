@@ -12,40 +12,42 @@ constexpr double kEnergyChange = 1e-4;
 
 }  // namespace
 
-void Smoother::laplacian_sweep(const QualityBound& floor, std::vector<uint8_t>& active,
-                               std::vector<uint8_t>& next_active) {
-  std::vector<double> scratch(64);
-  for (size_t b = 0; b < nodes_.size(); ++b) {
-    const int32_t node = nodes_[b];
-    const int32_t first = laplacian_offsets_[b], count = laplacian_offsets_[b + 1] - first;
-    if (!active[node] || count == 0) continue;
-    Vec3 sum = Vec3::Zero();
-    for (int32_t i = 0; i < count; ++i) sum += mesh_.node(laplacian_neighbours_[first + i]);
-    const Vec3 target = sum / count;
-    const Vec3 current = mesh_.node(node);
-    if ((target - current).squaredNorm() < 1e-10 * edge_scale_squared(node)) continue;
-    const double before = current_quality(node);
-    load_star(node, scratch);
-    for (double step : {1.0, 0.5}) {
-      Vec3 p;
-      if (!project(node, current + step * (target - current), p)) continue;
-      const double lowest = std::min(before, floor.value);
-      if (local_quality(p, scratch.data(), lowest, &floor) >= lowest) {
-        move(node, p, scratch.data());
-        mark_neighbourhood(node, next_active);
-        break;
-      }
+bool Smoother::laplacian_node(Visit& visit, size_t b, const QualityBound& floor) {
+  const int32_t node = nodes_[b];
+  const int32_t first = laplacian_offsets_[b], count = laplacian_offsets_[b + 1] - first;
+  if (count == 0) return false;
+  Vec3 sum = Vec3::Zero();
+  for (int32_t i = 0; i < count; ++i) sum += mesh_.node(laplacian_neighbours_[first + i]);
+  const Vec3 target = sum / count;
+  const Vec3 current = mesh_.node(node);
+  if ((target - current).squaredNorm() < 1e-10 * edge_scale_squared(node)) return false;
+  const double before = current_quality(node);
+  load_star(visit, node);
+  for (double step : {1.0, 0.5}) {
+    Vec3 p;
+    if (!project(node, current + step * (target - current), p)) continue;
+    const double lowest = std::min(before, floor.value);
+    if (local_quality(visit, p, visit.scratch.data(), lowest, &floor) >= lowest) {
+      move(node, p, visit.scratch.data());
+      return true;
     }
   }
+  return false;
 }
 
-bool Smoother::optimise_node(int32_t node, bool soft, std::vector<double>& scratch,
-                             std::vector<double>& best_scratch) {
+void Smoother::laplacian_sweep(const QualityBound& floor, std::vector<uint8_t>& active,
+                               std::vector<uint8_t>& next_active) {
+  sweep(active, next_active, INFINITY,
+        [&](Visit& visit, size_t b) { return laplacian_node(visit, b, floor); });
+}
+
+bool Smoother::optimise_node(Visit& visit, int32_t node, bool soft) {
   const int n = node_hexes_.count(node);
   const Vec3 start = mesh_.node(node);
   const Directions directions = free_directions(node, start);
   if (directions.empty()) return false;
-  load_star(node, scratch);
+  load_star(visit, node);
+  std::vector<double>&scratch = visit.scratch, &best_scratch = visit.best_scratch;
   ensure_scratch(best_scratch, node);
   // A node searched before starts at twice its last successful step: it is near its
   // optimum, and the coarse levels would be evaluated in vain.
@@ -71,7 +73,7 @@ bool Smoother::optimise_node(int32_t node, bool soft, std::vector<double>& scrat
   // below that of those values: once even they would not beat the best, every further trial
   // is evaluated in vain.
   double cap = INFINITY, least_badness = 0;
-  for (double kept : kept_) {
+  for (double kept : visit.kept) {
     cap = std::min(cap, std::max(kept, -1.0));
     least_badness += kept > -1 ? hex_badness(kept) : 0;
   }
@@ -87,7 +89,7 @@ bool Smoother::optimise_node(int32_t node, bool soft, std::vector<double>& scrat
         for (double sign : {1.0, -1.0}) {
           Vec3 p;
           if (capped || !project(node, position + sign * step * d, p)) continue;
-          const double worst = local_quality(p, scratch.data(), best_worst);
+          const double worst = local_quality(visit, p, scratch.data(), best_worst);
           if (worst < best_worst) continue;
           const double b = badness(scratch.data());
           // Raise the worst hex first; where it cannot rise, improve the rest without
@@ -181,20 +183,20 @@ int64_t Smoother::optimise_edges(double target) {
   return count;
 }
 
-double Smoother::newton_node(int32_t node, double over_relaxation, bool lengthen,
-                             std::vector<double>& scratch) {
+double Smoother::newton_node(Visit& visit, int32_t node, double over_relaxation, bool lengthen) {
   const Vec3 x0 = mesh_.node(node);
   const Directions directions = free_directions(node, x0);
   if (directions.empty()) return 0;
   const double length = mean_edge_length(node);
-  load_star(node, scratch);
-  const NodeEnergy plain = node_energy(star_, x0, 0, EnergyDerivatives::kHessian);
+  load_star(visit, node);
+  NodeStar& star = visit.star;
+  const NodeEnergy plain = node_energy(star, x0, 0, EnergyDerivatives::kHessian);
   const bool valid = plain.min_det > 0;
   // The regularisation of Escobar et al.: delta^2 = eps (eps - min det) below eps.
   const double epsilon = 1e-3 * length * length * length;
   const double delta = plain.min_det < epsilon ? std::sqrt(epsilon * (epsilon - plain.min_det)) : 0;
   const NodeEnergy start =
-      delta > 0 ? node_energy(star_, x0, delta, EnergyDerivatives::kHessian) : plain;
+      delta > 0 ? node_energy(star, x0, delta, EnergyDerivatives::kHessian) : plain;
   const int m = directions.size();
   double gradient[3], hessian[3][3], step[3];
   double gradient_norm = 0;
@@ -218,7 +220,7 @@ double Smoother::newton_node(int32_t node, double over_relaxation, bool lengthen
   for (int tries = 0; tries < 6; ++tries, s *= 0.5) {
     Vec3 p;
     if (!project(node, x0 + s, p)) continue;
-    NodeEnergy e = node_energy(star_, p, valid ? 0 : delta, EnergyDerivatives::kNone);
+    NodeEnergy e = node_energy(star, p, valid ? 0 : delta, EnergyDerivatives::kNone);
     if (valid ? !(e.min_det > 0 && e.value < plain.value) : !(e.value < start.value)) continue;
     // Accepted in full, the step may still fall far short: near the energy's barrier (a frame
     // going flat, an energy like 1 / det^2) a Newton step lengthens det by only a third.
@@ -227,7 +229,7 @@ double Smoother::newton_node(int32_t node, double over_relaxation, bool lengthen
       for (double grow = 2; grow * s.norm() <= 0.5 * length; grow *= 2) {
         Vec3 q;
         if (!project(node, x0 + grow * s, q)) break;
-        const NodeEnergy longer = node_energy(star_, q, 0, EnergyDerivatives::kNone);
+        const NodeEnergy longer = node_energy(star, q, 0, EnergyDerivatives::kNone);
         if (!(longer.min_det > 0 && longer.value < e.value)) break;
         p = q;
         e = longer;
@@ -235,26 +237,24 @@ double Smoother::newton_node(int32_t node, double over_relaxation, bool lengthen
     // Untangling, the regularised energy can prefer a collapsed hex to an inverted one:
     // the worst hex must not get worse.
     const double lowest = valid ? -INFINITY : current_quality(node);
-    if (local_quality(p, scratch.data(), lowest) < lowest) continue;
-    move(node, p, scratch.data());
+    if (local_quality(visit, p, visit.scratch.data(), lowest) < lowest) continue;
+    move(node, p, visit.scratch.data());
     return valid ? plain.value - e.value : INFINITY;
   }
   return 0;
 }
 
-void Smoother::newton_sweep(const std::vector<int32_t>& nodes, double skip_quality,
-                            double over_relaxation, bool lengthen, std::vector<uint8_t>& active,
-                            std::vector<uint8_t>& next_active) {
-  std::vector<double> scratch(64);
-  for (int32_t node : nodes) {
-    if (!active[node] || current_quality(node) >= skip_quality) continue;
-    if (newton_node(node, over_relaxation, lengthen, scratch) > kEnergyChange)
-      mark_neighbourhood(node, next_active);
-  }
+void Smoother::newton_sweep(double skip_quality, double over_relaxation, bool lengthen,
+                            std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
+  sweep(active, next_active, skip_quality, [&](Visit& visit, size_t b) {
+    const int32_t node = nodes_[b];
+    return current_quality(node) < skip_quality &&
+           newton_node(visit, node, over_relaxation, lengthen) > kEnergyChange;
+  });
 }
 
 void Smoother::reproject(const std::vector<int32_t>& nodes, double floor) {
-  std::vector<double> scratch(64);
+  Visit& visit = visits_[0];
   for (int32_t node : nodes) {
     if (!constraints_[node].on_surface()) continue;
     const Vec3 current = mesh_.node(node);
@@ -262,12 +262,12 @@ void Smoother::reproject(const std::vector<int32_t>& nodes, double floor) {
     if (!project(node, current, target)) continue;
     if ((target - current).squaredNorm() < 1e-20 * edge_scale_squared(node)) continue;
     const double before = current_quality(node);
-    load_star(node, scratch);
+    load_star(visit, node);
     for (double way = 1; way >= 0.125; way *= 0.5) {
       const Vec3 p = current + way * (target - current);
       const double lowest = std::min(before, floor);
-      if (local_quality(p, scratch.data(), lowest) < lowest) continue;
-      move(node, p, scratch.data());
+      if (local_quality(visit, p, visit.scratch.data(), lowest) < lowest) continue;
+      move(node, p, visit.scratch.data());
       break;
     }
   }
@@ -275,29 +275,24 @@ void Smoother::reproject(const std::vector<int32_t>& nodes, double floor) {
 
 void Smoother::move_onto_union_boundary(const std::vector<int32_t>& nodes,
                                         const UnionBoundary& unions) {
-  std::vector<double> scratch(64);
+  Visit& visit = visits_[0];
   for (int32_t node : nodes) {
     NodeConstraint c = constraints_[node];
     Vec3 p = mesh_.node(node);
     if (!unions.move_onto_boundary(c, p, box_)) continue;
-    load_star(node, scratch);
-    if (!(local_quality(p, scratch.data()) > 0)) continue;
+    load_star(visit, node);
+    if (!(local_quality(visit, p, visit.scratch.data()) > 0)) continue;
     constraints_[node] = c;
-    move(node, p, scratch.data());
+    move(node, p, visit.scratch.data());
   }
 }
 
-int64_t Smoother::optimise(const std::vector<int32_t>& nodes, double target, bool soft,
-                           std::vector<uint8_t>& active, std::vector<uint8_t>& next_active) {
-  std::vector<double> scratch(64), best_scratch(64);
-  int64_t count = 0;
-  for (int32_t node : nodes) {
-    if (!active[node] || current_quality(node) >= target) continue;
-    if (!optimise_node(node, soft, scratch, best_scratch)) continue;
-    ++count;
-    mark_neighbourhood(node, next_active);
-  }
-  return count;
+int64_t Smoother::optimise(double target, bool soft, std::vector<uint8_t>& active,
+                           std::vector<uint8_t>& next_active) {
+  return sweep(active, next_active, target, [&](Visit& visit, size_t b) {
+    const int32_t node = nodes_[b];
+    return current_quality(node) < target && optimise_node(visit, node, soft);
+  });
 }
 
 }  // namespace smoothing

@@ -1,6 +1,7 @@
-// Native multithreading (parallel.h) leaves every result as it is: cuts, checks, quality and
-// their files with 1, 2 and 3 threads, compared bit for bit.
+// Native multithreading (parallel.h) leaves every result as it is: cuts (their smoothing
+// sweeps), checks, quality and their files with 1, 2 and 3 threads, compared bit for bit.
 #include <algorithm>
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,34 @@ TEST_CASE("threads: parallel_ranges covers every index once") {
   CHECK_THROWS_AS(parallel_ranges(10, 2,
                                   [](int64_t begin, int64_t) {
                                     if (begin > 0) throw std::runtime_error("range");
+                                  }),
+                  std::runtime_error);
+}
+
+TEST_CASE("threads: parallel_levels runs every item once, a level after the other") {
+  const std::vector<int64_t> offsets = {0, 0, 1, 6, 8, 25, 25, 28};
+  for (int threads : {1, 2, 3}) {
+    CAPTURE(threads);
+    std::vector<int> hits(28, 0), thread_of(28, -1);
+    std::vector<int64_t> tick(28, -1);
+    std::atomic<int64_t> clock{0};
+    parallel_levels(offsets, threads, [&](int thread, int64_t item) {
+      ++hits[item];
+      thread_of[item] = thread;
+      tick[item] = clock.fetch_add(1);
+    });
+    CHECK(std::count(hits.begin(), hits.end(), 1) == 28);
+    CHECK(*std::min_element(thread_of.begin(), thread_of.end()) == 0);
+    CHECK(*std::max_element(thread_of.begin(), thread_of.end()) == threads - 1);
+    // Every item of a level was called after every item of the levels before.
+    for (size_t l = 1; l + 1 < offsets.size(); ++l)
+      for (int64_t i = offsets[l]; i < offsets[l + 1]; ++i)
+        for (int64_t j = 0; j < offsets[l]; ++j) CHECK(tick[j] < tick[i]);
+  }
+  // An exception reaches the caller; the other threads are not left waiting for the thrower.
+  CHECK_THROWS_AS(parallel_levels(offsets, 2,
+                                  [](int, int64_t item) {
+                                    if (item == 3) throw std::runtime_error("item");
                                   }),
                   std::runtime_error);
 }

@@ -142,8 +142,8 @@ Result<int32_t> parse_threads(const Args& args) {
 
 OptionSpec threads_option() {
   return {"--threads", nullptr, "N",
-          "threads of the check and the quality evaluation (default 1; 0: one per hardware "
-          "thread); the result is the same for any N"};
+          "threads of the smoothing sweeps, the check and the quality evaluation (default 1; "
+          "0: one per hardware thread); the result is the same for any N"};
 }
 
 Status check_output_path(const std::string& path) {

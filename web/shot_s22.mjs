@@ -1,0 +1,14 @@
+import { start } from '/work/main/web/test/browser/harness.js';
+const h = await start();
+const page = await h.newPage();
+await page.setViewportSize({ width: 1400, height: 900 });
+page.setDefaultTimeout(120000);
+await page.goto(h.url);
+await page.evaluate(() => window.hexcutApp.ready);
+await page.screenshot({ path: '/tmp/s22/page0.png' });
+const before = await page.evaluate(() => window.hexcutApp.state.result);
+await page.getByTestId('run').click();
+await page.waitForFunction((old) => window.hexcutApp.state.result !== old && !window.hexcutApp.worker.busy, before);
+await page.waitForTimeout(1000);
+await page.screenshot({ path: '/tmp/s22/page1.png', fullPage: true });
+await h.close();
