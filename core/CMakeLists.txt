@@ -61,7 +61,7 @@ target_link_libraries(hexcut_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
 # Eigen's SSE2 paths sum in another order than its scalar code in wasm: without them the
 # native and WebAssembly builds compute the same bits.
 target_compile_definitions(hexcut_core PUBLIC EIGEN_DONT_VECTORIZE)
-# Native builds run the check, the quality and the export on several threads when asked
+# Native builds run the smoothing sweeps, the check and the quality on several threads when asked
 # (parallel.h); the WebAssembly build (Emscripten without pthreads) stays single-threaded.
 if(NOT EMSCRIPTEN)
   find_package(Threads REQUIRED)

@@ -1,5 +1,6 @@
 // Native multithreading for the stages whose work splits into independent parts: each part
-// writes its own outputs, so results are the same for any thread count. Without
+// writes its own outputs (or, level by level, parts that do not touch each other), so results
+// are the same for any thread count. Without
 // HEXCUT_THREADS (the WebAssembly build, which has no pthreads) everything runs on the
 // calling thread.
 #pragma once

@@ -1,6 +1,7 @@
 // The smoother of core/mesh_smooth.cpp, which runs its steps in order: the band of movable
 // nodes, a cache of the frame values of the hexes around them, and the moves. Its methods are
-// in core/smoother.cpp (node stars, projections, free directions, the band),
+// in core/smoother.cpp (node stars, projections, free directions, the band and its levels for
+// sweeps on several threads),
 // core/smoother_search.cpp (Laplacian and Newton sweeps, compass and edge searches) and
 // core/smoother_patch.cpp (the patch ascent).
 #pragma once

@@ -79,7 +79,12 @@ TEST_CASE("threads: parallel_levels runs every item once, a level after the othe
     });
     CHECK(std::count(hits.begin(), hits.end(), 1) == 28);
     CHECK(*std::min_element(thread_of.begin(), thread_of.end()) == 0);
-    CHECK(*std::max_element(thread_of.begin(), thread_of.end()) == threads - 1);
+#ifdef __EMSCRIPTEN__
+    const int last_thread = 0;  // no pthreads: every item on the calling thread
+#else
+    const int last_thread = threads - 1;
+#endif
+    CHECK(*std::max_element(thread_of.begin(), thread_of.end()) == last_thread);
     // Every item of a level was called after every item of the levels before.
     for (size_t l = 1; l + 1 < offsets.size(); ++l)
       for (int64_t i = offsets[l]; i < offsets[l + 1]; ++i)
