@@ -40,29 +40,35 @@ Smoother::Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
       frames_.push_back(hex_frames(mesh.corners(*h)));
     }
   find_laplacian_neighbours();
-  if (threads_ > 1) find_levels();
+  if (threads_ > 1) {
+    band_levels_ = find_levels(nodes_.size(), [&](size_t b, std::vector<int32_t>& out) {
+      out.assign(node_hexes_.begin(nodes_[b]), node_hexes_.end(nodes_[b]));
+    });
+    thread_marks_.assign(threads_ - 1, std::vector<uint8_t>(mesh_.num_nodes(), 0));
+  }
 }
 
-void Smoother::find_levels() {
-  std::vector<int32_t> level(nodes_.size()), hex_level(mesh_.num_hexes(), -1);
+Smoother::Levels Smoother::find_levels(
+    size_t count, const std::function<void(size_t i, std::vector<int32_t>& out)>& hexes_of) const {
+  std::vector<int32_t> level(count), hex_level(mesh_.num_hexes(), -1), hexes;
   int32_t levels = 0;
-  for (size_t b = 0; b < nodes_.size(); ++b) {
-    const int32_t node = nodes_[b];
+  for (size_t i = 0; i < count; ++i) {
+    hexes.clear();
+    hexes_of(i, hexes);
     int32_t l = 0;
-    for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h)
-      l = std::max(l, hex_level[*h] + 1);
-    for (const int32_t* h = node_hexes_.begin(node); h != node_hexes_.end(node); ++h)
-      hex_level[*h] = l;
-    level[b] = l;
+    for (int32_t h : hexes) l = std::max(l, hex_level[h] + 1);
+    for (int32_t h : hexes) hex_level[h] = l;
+    level[i] = l;
     levels = std::max(levels, l + 1);
   }
-  level_offsets_.assign(levels + 1, 0);
-  for (int32_t l : level) ++level_offsets_[l + 1];
-  for (int32_t l = 0; l < levels; ++l) level_offsets_[l + 1] += level_offsets_[l];
-  level_nodes_.resize(nodes_.size());
-  std::vector<int64_t> next(level_offsets_.begin(), level_offsets_.end() - 1);
-  for (size_t b = 0; b < nodes_.size(); ++b) level_nodes_[next[level[b]]++] = b;
-  thread_marks_.assign(threads_ - 1, std::vector<uint8_t>(mesh_.num_nodes(), 0));
+  Levels out;
+  out.offsets.assign(levels + 1, 0);
+  for (int32_t l : level) ++out.offsets[l + 1];
+  for (int32_t l = 0; l < levels; ++l) out.offsets[l + 1] += out.offsets[l];
+  out.items.resize(count);
+  std::vector<int64_t> next(out.offsets.begin(), out.offsets.end() - 1);
+  for (size_t i = 0; i < count; ++i) out.items[next[level[i]]++] = static_cast<int64_t>(i);
+  return out;
 }
 
 int64_t Smoother::sweep(const std::vector<uint8_t>& active, std::vector<uint8_t>& next_active,
@@ -83,12 +89,13 @@ int64_t Smoother::sweep(const std::vector<uint8_t>& active, std::vector<uint8_t>
   // seldom write to the same cache lines.
   active_offsets_.assign(1, 0);
   active_nodes_.clear();
-  for (size_t l = 0; l + 1 < level_offsets_.size(); ++l)
+  const Levels& levels = band_levels_;
+  for (size_t l = 0; l + 1 < levels.offsets.size(); ++l)
     for (const bool poor : {true, false}) {
-      for (int64_t i = level_offsets_[l]; i < level_offsets_[l + 1]; ++i) {
-        const int32_t node = nodes_[level_nodes_[i]];
+      for (int64_t i = levels.offsets[l]; i < levels.offsets[l + 1]; ++i) {
+        const int32_t node = nodes_[levels.items[i]];
         if (active[node] && (work_below == INFINITY || current_quality(node) < work_below) == poor)
-          active_nodes_.push_back(level_nodes_[i]);
+          active_nodes_.push_back(levels.items[i]);
       }
       active_offsets_.push_back(static_cast<int64_t>(active_nodes_.size()));
     }
@@ -226,8 +233,9 @@ bool Smoother::project(int32_t node, const Vec3& x, Vec3& p, ProjectionMemo& mem
   return ok;
 }
 
-void Smoother::load_edge_star(int32_t a, int32_t b) {
-  edge_star_.clear();
+void Smoother::load_edge_star(Visit& visit, int32_t a, int32_t b) {
+  std::vector<EdgeHex>& edge_star = visit.edge_star;
+  edge_star.clear();
   for (int32_t n : {a, b})
     for (const int32_t* h = node_hexes_.begin(n); h != node_hexes_.end(n); ++h) {
       if (n == b && std::binary_search(node_hexes_.begin(a), node_hexes_.end(a), *h)) continue;
@@ -241,7 +249,7 @@ void Smoother::load_edge_star(int32_t a, int32_t b) {
         if (hex[k] == a || hex[k] == b) e.changed |= frames_with_corner(k);
       }
       e.kept = frames_[slot_[*h]].least_kept(e.changed);
-      edge_star_.push_back(e);
+      edge_star.push_back(e);
     }
 }
 

@@ -68,13 +68,37 @@ inline bool beats(double worst, double badness, double best_worst, double best_b
 // would halve forever.
 inline bool is_step_scale(double length) { return length > 0 && std::isfinite(length); }
 
-// What a node visit changes while it tries positions: the node's hexes, the least values of
-// the frames it does not enter, and the values of a trial and of the best position. A thread
-// has its own: the sweeps visit nodes on several threads (see Smoother::sweep).
+// A hex around the edge being moved by optimise_edge: only the frames that contain one of
+// the edge's nodes are evaluated at a trial position (the minimum of frame values is exact,
+// so the hex's quality is the one hex_frames would give, bit for bit).
+struct EdgeHex {
+  int32_t hex;
+  HexCorners corners;
+  uint8_t at_a = 0, at_b = 0;  // bit k: corner k is node a (b)
+  int changed = 0;             // bit k: the frame at corner k contains a or b
+  double kept = INFINITY;      // least value of the other corner frames
+  double quality(const Vec3& pa, const Vec3& pb) const {
+    HexCorners p = corners;
+    for (int k = 0; k < 8; ++k) {
+      if (at_a & (1 << k)) p[k] = pa;
+      if (at_b & (1 << k)) p[k] = pb;
+    }
+    double worst = std::min(kept, centre_quality(p));
+    for (int k = 0; k < 8; ++k)
+      if (changed & (1 << k)) worst = std::min(worst, corner_quality(p, k));
+    return hex_quality_of(worst);
+  }
+};
+
+// What a node or edge visit changes while it tries positions: the node's hexes, the least
+// values of the frames it does not enter, and the values of a trial and of the best position;
+// the edge's hexes. A thread has its own: the sweeps and the edge passes visit nodes and
+// edges on several threads (see Smoother::sweep).
 struct Visit {
   NodeStar star;
   std::vector<double> kept;  // per hex of star: its least value of the frames kept
   std::vector<double> scratch, best_scratch;
+  std::vector<EdgeHex> edge_star;  // see load_edge_star
 };
 
 class Smoother {
@@ -188,16 +212,21 @@ class Smoother {
  private:
   // Calls visit(v, b) for each active band node (b: its index in nodes()) in band order, and marks
   // in `next_active` the neighbourhood of each node for which it returns true; returns how
-  // many did. With threads, level by level (see find_levels): a node's visit reads and
+  // many did. With threads, level by level (find_levels): a node's visit reads and
   // writes only the node, its hexes and their corners, so visits that share no hex run at
   // once, and each node still comes after the band nodes before it that share a hex with
   // it: every visit sees what the plain order leaves, and the result is the same bit for bit.
   int64_t sweep(const std::vector<uint8_t>& active, std::vector<uint8_t>& next_active,
                 double work_below, const std::function<bool(Visit& visit, size_t b)>& visit);
 
-  // The band's nodes by level, for sweeps on several threads: a node's level is one more than
-  // the highest level of the band nodes before it that share a hex with it.
-  void find_levels();
+  // Levels of `count` items visited in order, item i touching the hexes that hexes_of(i, out)
+  // puts in `out`: an item is one level above the items before it that touch one of its hexes.
+  // offsets: per level, of items; items: the item indices, level by level.
+  struct Levels {
+    std::vector<int64_t> offsets, items;
+  };
+  Levels find_levels(
+      size_t count, const std::function<void(size_t i, std::vector<int32_t>& out)>& hexes_of) const;
 
   bool laplacian_node(Visit& visit, size_t b, const QualityBound& floor);
 
@@ -232,30 +261,10 @@ class Smoother {
     const Vec3& operator[](int i) const { return v[i]; }
   };
 
-  // A hex around the edge being moved by optimise_edge: only the frames that contain one of
-  // the edge's nodes are evaluated at a trial position (the minimum of frame values is exact,
-  // so the hex's quality is the one hex_frames would give, bit for bit).
-  struct EdgeHex {
-    int32_t hex;
-    HexCorners corners;
-    uint8_t at_a = 0, at_b = 0;  // bit k: corner k is node a (b)
-    int changed = 0;             // bit k: the frame at corner k contains a or b
-    double kept = INFINITY;      // least value of the other corner frames
-    double quality(const Vec3& pa, const Vec3& pb) const {
-      HexCorners p = corners;
-      for (int k = 0; k < 8; ++k) {
-        if (at_a & (1 << k)) p[k] = pa;
-        if (at_b & (1 << k)) p[k] = pb;
-      }
-      double worst = std::min(kept, centre_quality(p));
-      for (int k = 0; k < 8; ++k)
-        if (changed & (1 << k)) worst = std::min(worst, corner_quality(p, k));
-      return hex_quality_of(worst);
-    }
-  };
-
   // The hexes of a, then those of b that a lacks, each ascending.
-  void load_edge_star(int32_t a, int32_t b);
+  void load_edge_star(Visit& visit, int32_t a, int32_t b);
+
+  bool optimise_edge(Visit& visit, int32_t a, int32_t b);
 
   // The weights of a soft minimum of frame values v >= reference > 0 (the worst at the start of
   // a patch ascent): (reference / v)^32, by squaring, with IEEE operations only like all that
@@ -329,12 +338,10 @@ class Smoother {
   std::vector<HexFrames> frames_;
   int threads_;
   std::vector<Visit> visits_;  // one per thread; the first for the steps that are not sweeps
-  std::vector<int64_t> level_offsets_;                  // of level_nodes_, per level
-  std::vector<int64_t> level_nodes_;                    // band indices, level by level
+  Levels band_levels_;         // of the band's nodes (with threads)
   std::vector<std::vector<uint8_t>> thread_marks_;      // next_active of the other threads
-  std::vector<int64_t> active_offsets_, active_nodes_;  // of a sweep: its active level_nodes_
-  std::vector<EdgeHex> edge_star_;  // the hexes of the edge being moved, see load_edge_star
-  std::vector<float> last_step_;    // per node: the compass step of its last improvement
+  std::vector<int64_t> active_offsets_, active_nodes_;  // of a sweep: its active band levels
+  std::vector<float> last_step_;  // per node: the compass step of its last improvement
   // The patch ascent's nodes, moves, the hexes of the moved nodes and their trial frames.
   std::vector<int32_t> patch_nodes_;
   std::vector<int32_t> patch_index_;   // per node: its index in patch_nodes_, or -1

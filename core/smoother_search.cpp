@@ -2,6 +2,8 @@
 // search per node, pattern search per edge, reprojection (see core/smoother.h).
 #include "core/smoother.h"
 
+#include "core/parallel.h"
+
 namespace hexcut {
 namespace smoothing {
 namespace {
@@ -113,14 +115,17 @@ bool Smoother::optimise_node(Visit& visit, int32_t node, bool soft) {
   return true;
 }
 
-bool Smoother::optimise_edge(int32_t a, int32_t b) {
-  load_edge_star(a, b);
+bool Smoother::optimise_edge(int32_t a, int32_t b) { return optimise_edge(visits_[0], a, b); }
+
+bool Smoother::optimise_edge(Visit& visit, int32_t a, int32_t b) {
+  load_edge_star(visit, a, b);
+  const std::vector<EdgeHex>& edge_star = visit.edge_star;
   // Worst quality and badness of the hexes with a at pa and b at pb; stops early, returning
   // a value below `give_up`, once a hex is worse than it (such a move is rejected anyway).
   auto evaluate = [&](const Vec3& pa, const Vec3& pb, double give_up, double& badness) {
     double worst = INFINITY;
     badness = 0;
-    for (const EdgeHex& e : edge_star_) {
+    for (const EdgeHex& e : edge_star) {
       const double q = e.quality(pa, pb);
       worst = std::min(worst, q);
       if (worst < give_up) break;
@@ -161,7 +166,7 @@ bool Smoother::optimise_edge(int32_t a, int32_t b) {
   if (!moved) return false;
   mesh_.set_node(a, pa);
   mesh_.set_node(b, pb);
-  for (const EdgeHex& e : edge_star_) frames_[slot_[e.hex]] = hex_frames(mesh_.corners(e.hex));
+  for (const EdgeHex& e : edge_star) frames_[slot_[e.hex]] = hex_frames(mesh_.corners(e.hex));
   return true;
 }
 
@@ -178,8 +183,24 @@ int64_t Smoother::optimise_edges(double target) {
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  if (threads_ == 1) {
+    int64_t count = 0;
+    for (const auto& [a, b] : edges) count += optimise_edge(visits_[0], a, b);
+    return count;
+  }
+  // As the sweeps do (see sweep()): a search reads and writes only the two nodes, their hexes
+  // and those hexes' corners.
+  const Levels levels = find_levels(edges.size(), [&](size_t i, std::vector<int32_t>& out) {
+    for (int32_t n : {edges[i].first, edges[i].second})
+      out.insert(out.end(), node_hexes_.begin(n), node_hexes_.end(n));
+  });
+  std::vector<int64_t> counts(threads_, 0);
+  parallel_levels(levels.offsets, threads_, [&](int thread, int64_t item) {
+    const auto& [a, b] = edges[levels.items[item]];
+    counts[thread] += optimise_edge(visits_[thread], a, b);
+  });
   int64_t count = 0;
-  for (const auto& [a, b] : edges) count += optimise_edge(a, b);
+  for (int64_t c : counts) count += c;
   return count;
 }
 
