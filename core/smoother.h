@@ -103,8 +103,8 @@ struct Visit {
 
 class Smoother {
  public:
-  // `threads`: of the Laplacian, Newton and compass sweeps; the result is the same for any
-  // count.
+  // `threads`: of the Laplacian, Newton and compass sweeps and the edge searches; the result
+  // is the same for any count.
   Smoother(HexMesh& mesh, std::vector<NodeConstraint>& constraints,
            const ProjectionSurfaces& projection, const Box& box, int32_t band_layers,
            int threads = 1);
