@@ -1,8 +1,7 @@
 // The smoother's sweeps and searches: guarded Laplacian, Newton on the frame energy, compass
 // search per node, pattern search per edge, reprojection (see core/smoother.h).
-#include "core/smoother.h"
-
 #include "core/parallel.h"
+#include "core/smoother.h"
 
 namespace hexcut {
 namespace smoothing {
@@ -49,7 +48,8 @@ bool Smoother::optimise_node(Visit& visit, int32_t node, bool soft) {
   const Directions directions = free_directions(node, start);
   if (directions.empty()) return false;
   load_star(visit, node);
-  std::vector<double>&scratch = visit.scratch, &best_scratch = visit.best_scratch;
+  std::vector<double>& scratch = visit.scratch;
+  std::vector<double>& best_scratch = visit.best_scratch;
   ensure_scratch(best_scratch, node);
   // A node searched before starts at twice its last successful step: it is near its
   // optimum, and the coarse levels would be evaluated in vain.
